@@ -1,0 +1,40 @@
+# One static library per module; dependencies point one way:
+#   core <- coverage <- robots <- canvas <- sim <- app <- main
+# (canvas does not need coverage or robots; sim joins them.)
+
+configure_file(core/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
+swarmpaint_add_module(core
+    SOURCES core/types.cpp core/error.cpp ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
+    PUBLIC_DEPS Eigen3::Eigen)
+
+swarmpaint_add_module(coverage
+    SOURCES coverage/density.cpp coverage/polygon.cpp coverage/integrals.cpp
+            coverage/voronoi.cpp coverage/controller.cpp
+    PUBLIC_DEPS swarmpaint::core
+    PRIVATE_DEPS CGAL::CGAL)
+
+swarmpaint_add_module(robots
+    SOURCES robots/unicycle.cpp robots/swarm_world.cpp
+    PUBLIC_DEPS swarmpaint::core
+    PRIVATE_DEPS box2d::box2d)
+
+swarmpaint_add_module(canvas
+    SOURCES canvas/canvas.cpp canvas/image.cpp
+    PUBLIC_DEPS swarmpaint::core
+    PRIVATE_DEPS PNG::PNG)
+
+swarmpaint_add_module(sim
+    SOURCES sim/scenario.cpp sim/json_reader.cpp sim/simulation.cpp sim/trace.cpp sim/assets.cpp
+    PUBLIC_DEPS swarmpaint::coverage swarmpaint::robots swarmpaint::canvas
+    PRIVATE_DEPS nlohmann_json::nlohmann_json)
+target_compile_definitions(swarmpaint_sim PRIVATE
+    SWARMPAINT_SOURCE_ASSET_DIR="${SWARMPAINT_SOURCE_ASSET_DIR}"
+    SWARMPAINT_INSTALL_ASSET_DIR="${SWARMPAINT_INSTALL_ASSET_DIR}")
+
+swarmpaint_add_module(app
+    SOURCES app/cli.cpp app/commands.cpp app/progress.cpp
+    PUBLIC_DEPS swarmpaint::sim)
+
+add_executable(swarmpaint main.cpp)
+target_link_libraries(swarmpaint PRIVATE swarmpaint::app swarmpaint::options)
+install(TARGETS swarmpaint RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,33 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Shared test helpers: image comparison for golden tests, temp dirs.
+add_library(swarmpaint_testing STATIC shared/testing.cpp)
+target_include_directories(swarmpaint_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/shared)
+target_link_libraries(swarmpaint_testing PUBLIC swarmpaint::canvas GTest::gtest PRIVATE swarmpaint::options)
+target_compile_definitions(swarmpaint_testing PUBLIC
+    SWARMPAINT_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    SWARMPAINT_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+# swarmpaint_add_test(NAME LABEL SOURCES... DEPS...) — one GoogleTest executable per module.
+function(swarmpaint_add_test name label)
+    cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_DEPS} swarmpaint_testing GTest::gtest_main swarmpaint::options)
+    gtest_discover_tests(${name}
+        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+        PROPERTIES LABELS ${label}
+        DISCOVERY_TIMEOUT 60)
+endfunction()
+
+swarmpaint_add_test(test_core unit SOURCES core/test_types.cpp DEPS swarmpaint::core)
+swarmpaint_add_test(test_coverage unit
+    SOURCES coverage/test_integrals.cpp coverage/test_voronoi.cpp coverage/test_controller.cpp
+    DEPS swarmpaint::coverage)
+swarmpaint_add_test(test_robots unit SOURCES robots/test_robots.cpp DEPS swarmpaint::robots)
+swarmpaint_add_test(test_canvas unit SOURCES canvas/test_canvas.cpp canvas/test_png.cpp DEPS swarmpaint::canvas)
+swarmpaint_add_test(test_sim unit SOURCES sim/test_scenario.cpp sim/test_simulation.cpp DEPS swarmpaint::sim)
+swarmpaint_add_test(test_golden golden SOURCES sim/test_golden.cpp DEPS swarmpaint::sim)
+swarmpaint_add_test(test_cli unit SOURCES app/test_cli.cpp DEPS swarmpaint::app)
+target_compile_definitions(test_cli PRIVATE SWARMPAINT_EXE="$<TARGET_FILE:swarmpaint>")
+add_dependencies(test_cli swarmpaint)
