@@ -1,0 +1,191 @@
+#include "swarmpaint/app/cli.hpp"
+
+#include "commands.hpp"
+#include "swarmpaint/core/error.hpp"
+#include "swarmpaint/core/version.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <functional>
+#include <map>
+
+namespace swarmpaint::app {
+namespace {
+
+const char* const kUsage = R"(swarmpaint - a simulated robot swarm paints with coverage control
+
+Usage:
+  swarmpaint simulate SCENARIO.json [options]   paint a scenario headless into a PNG
+  swarmpaint setups                             list the paper's 13 robot setups (Table I)
+  swarmpaint help [COMMAND]                     this text, or a command's options
+  swarmpaint --version
+
+Run 'swarmpaint help simulate' for the options of simulate.
+A bundled scenario: assets/scenarios/demo.json. Exit codes: 0 ok, 1 internal error, 2 bad input.
+)";
+
+const char* const kSimulateUsage = R"(Usage: swarmpaint simulate SCENARIO.json [options]
+
+Runs the scenario's robots over its colour densities at a fixed time step and
+writes the painting as a PNG (the run's settings go into its text chunks).
+
+Options:
+  --out FILE         the painting (default: <scenario name>.png in this folder)
+  --seconds S        simulated seconds (default: the scenario's duration_s)
+  --setup N|FILE     robots, L and w from the paper's setup N (1-13) or a setup file
+  --L METRES         the unicycle look-ahead L (turn rate scale 1/L), > 0
+  --width W          trail width w in paper units (1/300 of the canvas width), >= 0
+  --light            light painting: additive LED colour on black
+  --size PIXELS      painting width in pixels (16-8192; height follows the canvas)
+  --seed S           seed for random robot layouts
+  --trace FILE       CSV of every robot's pose, command, masses and centroids
+  --trace-every K    write every K-th step to the trace (default 1)
+  --quiet            no progress bar
+)";
+
+[[noreturn]] void usageError(const std::string& message) { throw InputError("", "", message); }
+
+double parseDouble(const std::string& option, const std::string& text) {
+    errno = 0;
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
+        usageError(option + ": expected a number, got '" + text + "'");
+    }
+    return v;
+}
+
+long long parseInteger(const std::string& option, const std::string& text, long long lo, long long hi) {
+    errno = 0;
+    char* end = nullptr;
+    const long long v = std::strtoll(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || errno == ERANGE) usageError(option + ": expected a whole number, got '" + text + "'");
+    if (v < lo || v > hi) {
+        usageError(option + ": must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", got " + text);
+    }
+    return v;
+}
+
+int simulateCommand(const std::vector<std::string>& args) {
+    SimulateOptions o;
+    std::vector<std::string> positional;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        std::string arg = args[i];
+        std::string value;
+        bool hasValue = false;
+        if (arg.rfind("--", 0) == 0) {
+            if (const auto eq = arg.find('='); eq != std::string::npos) {
+                value = arg.substr(eq + 1);
+                arg = arg.substr(0, eq);
+                hasValue = true;
+            }
+        }
+        auto take = [&]() -> std::string {
+            if (hasValue) return value;
+            if (i + 1 >= args.size()) usageError(arg + ": needs a value (see 'swarmpaint help simulate')");
+            return args[++i];
+        };
+        if (arg == "--help" || arg == "-h") {
+            std::fputs(kSimulateUsage, stdout);
+            return kExitOk;
+        } else if (arg == "--out" || arg == "-o") {
+            o.out = take();
+        } else if (arg == "--seconds") {
+            const double s = parseDouble(arg, take());
+            if (s <= 0.0) usageError("--seconds: must be > 0");
+            o.seconds = s;
+        } else if (arg == "--setup") {
+            o.setup = take();
+        } else if (arg == "--L") {
+            const double L = parseDouble(arg, take());
+            if (L <= 0.0) usageError("--L: must be > 0 metres");
+            o.L = L;
+        } else if (arg == "--width") {
+            const double w = parseDouble(arg, take());
+            if (w < 0.0) usageError("--width: must be >= 0");
+            o.trailWidth = w;
+        } else if (arg == "--light") {
+            o.light = true;
+        } else if (arg == "--size") {
+            o.widthPx = static_cast<int>(parseInteger(arg, take(), 16, 8192));
+        } else if (arg == "--seed") {
+            o.seed = parseInteger(arg, take(), 0, 9007199254740992LL);
+        } else if (arg == "--trace") {
+            o.trace = take();
+        } else if (arg == "--trace-every") {
+            o.traceEvery = static_cast<int>(parseInteger(arg, take(), 1, 1000000));
+        } else if (arg == "--quiet" || arg == "-q") {
+            o.quiet = true;
+        } else if (arg.size() > 1 && arg[0] == '-') {
+            usageError("unknown option '" + arg + "' for simulate (see 'swarmpaint help simulate')");
+        } else {
+            positional.push_back(arg);
+        }
+    }
+    if (positional.empty()) usageError("simulate: missing SCENARIO.json (see 'swarmpaint help simulate')");
+    if (positional.size() > 1) usageError("simulate: one scenario at a time, got '" + positional[1] + "' too");
+    o.scenarioPath = positional[0];
+    return runSimulate(o);
+}
+
+int dispatch(const std::vector<std::string>& args) {
+    if (args.empty()) {
+        std::fputs(kUsage, stderr);
+        return kExitBadInput;
+    }
+    const std::string& cmd = args[0];
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    if (cmd == "--help" || cmd == "-h") {
+        std::fputs(kUsage, stdout);
+        return kExitOk;
+    }
+    if (cmd == "--version" || cmd == "-V") {
+        std::printf("swarmpaint %s\n", versionString());
+        return kExitOk;
+    }
+    if (cmd == "help") {
+        if (rest.empty()) std::fputs(kUsage, stdout);
+        else if (rest[0] == "simulate") std::fputs(kSimulateUsage, stdout);
+        else if (rest[0] == "setups") std::puts("Usage: swarmpaint setups\n\nLists the paper's Table I setups.");
+        else usageError("help: no command '" + rest[0] + "'");
+        return kExitOk;
+    }
+    if (cmd == "simulate") return simulateCommand(rest);
+    if (cmd == "setups") {
+        if (!rest.empty() && (rest[0] == "--help" || rest[0] == "-h")) {
+            std::puts("Usage: swarmpaint setups\n\nLists the paper's Table I setups.");
+            return kExitOk;
+        }
+        if (!rest.empty()) usageError("setups: takes no arguments");
+        return runListSetups();
+    }
+    usageError("unknown command '" + cmd + "' (see 'swarmpaint --help')");
+}
+
+}  // namespace
+
+int runCli(const std::vector<std::string>& args) {
+    try {
+        return dispatch(args);
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "swarmpaint: error: %s\n", e.what());
+        return kExitBadInput;
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "swarmpaint: error: out of memory\n");
+        return kExitFailure;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "swarmpaint: internal error: %s\n", e.what());
+        return kExitFailure;
+    }
+}
+
+int runCli(int argc, char** argv) {
+    std::vector<std::string> args;
+    for (int i = 1; i < argc; ++i) args.emplace_back(argv[i]);
+    return runCli(args);
+}
+
+}  // namespace swarmpaint::app

@@ -1,0 +1,28 @@
+#pragma once
+// The commands behind the command line. Each takes parsed options and
+// returns an exit code; bad input surfaces as swarmpaint::InputError.
+
+#include <optional>
+#include <string>
+
+namespace swarmpaint::app {
+
+struct SimulateOptions {
+    std::string scenarioPath;
+    std::optional<std::string> setup;       // number or file
+    std::optional<double> seconds;
+    std::optional<std::string> out;
+    std::optional<std::string> trace;
+    int traceEvery = 1;
+    bool light = false;
+    std::optional<int> widthPx;
+    std::optional<long long> seed;
+    std::optional<double> L;
+    std::optional<double> trailWidth;
+    bool quiet = false;
+};
+
+int runSimulate(const SimulateOptions& options);
+int runListSetups();
+
+}  // namespace swarmpaint::app

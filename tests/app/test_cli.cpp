@@ -1,0 +1,154 @@
+// The command line as a user meets it: help, version, a short headless run,
+// repeatability, and bad input (exit 2, one line, nothing written).
+#include "testing.hpp"
+
+#include "swarmpaint/canvas/image.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+    int code = -1;
+    std::string out;
+    std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+Result run(const std::string& args, const fs::path& dir) {
+    const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+    const std::string cmd = "cd '" + dir.string() + "' && '" SWARMPAINT_EXE "' " + args + " >'" + out.string() +
+                            "' 2>'" + err.string() + "' </dev/null";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    fs::remove(out);
+    fs::remove(err);
+    return r;
+}
+
+std::string scenario() { return swarmpaint::testing::sourcePath("shared/short_scenario.json").string(); }
+
+TEST(Cli, HelpAndVersion) {
+    const auto dir = swarmpaint::testing::scratchDir("cli-help");
+    const Result h = run("--help", dir);
+    EXPECT_EQ(h.code, 0);
+    EXPECT_NE(h.out.find("swarmpaint simulate SCENARIO.json"), std::string::npos);
+    const Result hs = run("help simulate", dir);
+    EXPECT_EQ(hs.code, 0);
+    EXPECT_NE(hs.out.find("--trace FILE"), std::string::npos);
+    const Result v = run("--version", dir);
+    EXPECT_EQ(v.code, 0);
+    EXPECT_EQ(v.out.rfind("swarmpaint ", 0), 0u);
+    const Result none = run("", dir);
+    EXPECT_EQ(none.code, 2);
+    EXPECT_NE(none.err.find("Usage"), std::string::npos);
+}
+
+TEST(Cli, ListsTheSetups) {
+    const auto dir = swarmpaint::testing::scratchDir("cli-setups");
+    const Result r = run("setups", dir);
+    EXPECT_EQ(r.code, 0);
+    EXPECT_NE(r.out.find("CM MY CY CM MY CY"), std::string::npos) << r.out;
+}
+
+TEST(Cli, SimulateWritesPaintingAndTraceAndRepeatsExactly) {
+    const auto dir = swarmpaint::testing::scratchDir("cli-simulate");
+    const std::string args = "simulate '" + scenario() + "' --seconds 1 --out a.png --trace a.csv --quiet";
+    const Result r = run(args, dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("a.png"), std::string::npos);
+    ASSERT_TRUE(fs::exists(dir / "a.png"));
+    swarmpaint::canvas::PngText text;
+    const auto img = swarmpaint::canvas::readPng((dir / "a.png").string(), &text);
+    EXPECT_EQ(img.width, 256);
+    bool hasL = false;
+    for (const auto& [k, v] : text) hasL = hasL || (k == "swarmpaint:L_m" && v == "1");
+    EXPECT_TRUE(hasL);
+    // 100 steps x 6 robots + header.
+    const std::string trace = slurp(dir / "a.csv");
+    EXPECT_EQ(std::count(trace.begin(), trace.end(), '\n'), 601);
+
+    const Result again = run("simulate '" + scenario() + "' --seconds 1 --out b.png --trace b.csv --quiet", dir);
+    ASSERT_EQ(again.code, 0) << again.err;
+    EXPECT_EQ(slurp(dir / "a.png"), slurp(dir / "b.png"));
+    EXPECT_EQ(slurp(dir / "a.csv"), slurp(dir / "b.csv"));
+}
+
+TEST(Cli, SetupOptionReplacesTheRobots) {
+    const auto dir = swarmpaint::testing::scratchDir("cli-setup");
+    const Result r = run("simulate '" + scenario() + "' --seconds 0.2 --setup 3 --out s.png --quiet", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("12 robots"), std::string::npos) << r.out;
+}
+
+struct BadRun {
+    const char* args;
+    const char* expected;
+};
+
+class CliBadInput : public ::testing::TestWithParam<BadRun> {};
+
+TEST_P(CliBadInput, ExitsTwoWithOneLineAndWritesNothing) {
+    // One folder per case: ctest runs the cases in parallel processes.
+    const auto dir = swarmpaint::testing::scratchDir(std::string("cli-bad-") +
+                                                      ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir / "in");
+    std::ofstream(dir / "in" / "broken.json") << "{\"canvas\": ";
+    std::ofstream(dir / "in" / "nan.json") << R"({"canvas": {"width_m": 10, "height_m": 10}, "robots": [],
+        "densities": [{"pigment": "C", "mean": [5, 5], "sigma": [1, 1]}]})";
+    std::ofstream(dir / "in" / "noise.json") << std::string("\x89PNG\r\n\x1a\n\x00\x01", 10);
+    std::string args = GetParam().args;
+    for (std::size_t p; (p = args.find("SCEN")) != std::string::npos;) args.replace(p, 4, "'" + scenario() + "'");
+    if (args.find("--out") == std::string::npos) args += " --out out.png";
+    const Result r = run(args + " --trace out.csv --quiet", dir);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find(GetParam().expected), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out.png"));
+    EXPECT_FALSE(fs::exists(dir / "out.csv"));
+    for (const auto& e : fs::directory_iterator(dir)) {
+        EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Runs, CliBadInput,
+    ::testing::Values(BadRun{"simulate /nonexistent.json", "/nonexistent.json: cannot open"},
+                      BadRun{"simulate in/broken.json", "in/broken.json: malformed JSON"},
+                      BadRun{"simulate in/nan.json", "N = 0"},
+                      BadRun{"simulate in/noise.json", "malformed JSON"},
+                      BadRun{"simulate in", "is a directory"},
+                      BadRun{"simulate SCEN --seconds -1", "--seconds: must be > 0"},
+                      BadRun{"simulate SCEN --seconds abc", "--seconds: expected a number"},
+                      BadRun{"simulate SCEN --L 0", "--L: must be > 0"},
+                      BadRun{"simulate SCEN --width -3", "--width: must be >= 0"},
+                      BadRun{"simulate SCEN --setup 14", "setups are numbered 1 to 13"},
+                      BadRun{"simulate SCEN --size 2", "--size: must be between 16 and 8192"},
+                      BadRun{"simulate SCEN --frobnicate", "unknown option '--frobnicate'"},
+                      BadRun{"simulate", "missing SCENARIO.json"},
+                      BadRun{"paint SCEN", "unknown command 'paint'"},
+                      BadRun{"simulate SCEN --seconds 0.1 --out /nonexistent/dir/x.png", "does not exist"}),
+    [](const ::testing::TestParamInfo<BadRun>& param) {
+        std::string n = std::to_string(param.index) + "_" + param.param.args;
+        for (char& ch : n) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+        return n;
+    });
+
+}  // namespace
