@@ -1,11 +1,17 @@
 # One static library per module; dependencies point one way:
-#   core <- coverage <- robots <- canvas <- sim <- app <- main
-# (canvas does not need coverage or robots; sim joins them.)
+#   core <- music <- mapping (to come)  |  core <- coverage, robots, canvas
+#   sim joins coverage, robots and canvas; app <- main
+# (coverage knows nothing of music; canvas knows nothing of coverage.)
 
 configure_file(core/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 swarmpaint_add_module(core
     SOURCES core/types.cpp core/error.cpp ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
     PUBLIC_DEPS Eigen3::Eigen)
+
+# Music analysis (issue 3 builds on this): MIDI files for now.
+swarmpaint_add_module(music
+    SOURCES music/midi_file.cpp
+    PUBLIC_DEPS swarmpaint::core)
 
 swarmpaint_add_module(coverage
     SOURCES coverage/density.cpp coverage/polygon.cpp coverage/integrals.cpp
