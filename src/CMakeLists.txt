@@ -10,7 +10,7 @@ swarmpaint_add_module(core
 
 # Music analysis (issue 3 builds on this): MIDI files for now.
 swarmpaint_add_module(music
-    SOURCES music/midi_file.cpp
+    SOURCES music/midi_file.cpp music/chord.cpp music/harmonic_function.cpp
     PUBLIC_DEPS swarmpaint::core)
 
 swarmpaint_add_module(coverage
