@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-bash scripts/build.sh
+bash scripts/build.sh --target swarmpaint
 mkdir -p out
 ./build/src/swarmpaint simulate assets/scenarios/demo.json --out out/demo.png "$@"
 echo "The painting is in $(pwd)/out/demo.png"
