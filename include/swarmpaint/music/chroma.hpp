@@ -1,0 +1,207 @@
+#pragma once
+// Chroma features for chord recognition: the audio front end and its MIDI twin.
+//
+// Audio (ChromaExtractor), after Mauch & Dixon 2010, "Approximate note
+// transcription for the improved identification of difficult chords" (NNLS
+// Chroma), per frame of frameSize samples every hop samples:
+//   1. Hann window, real FFT, magnitude spectrum.
+//   2. Log-frequency spectrum: binsPerSemitone bins per semitone from minPitch
+//      to maxPitch (note p's centre bin is the middle one of its group), by a
+//      sparse matrix from the FFT bins built at construction. Each log bin is a
+//      raised-cosine (cos^2) kernel binsPerSemitone log bins wide where the FFT
+//      is fine enough, and an interpolation between FFT bins (a cos^2 kernel two
+//      FFT bins wide) below that (under ~185 Hz at 8192 / 44.1 kHz).
+//   3. Tuning: the phase of the spectrum's component with a period of one
+//      semitone (binsPerSemitone bins), summed over all frames so far (a running
+//      global estimate), says where partials sit between the bins; the log
+//      spectrum is shifted (linear interpolation) so that they sit on the centre
+//      bins. The kernel width of step 2 makes this phase exact for an isolated
+//      sinusoid (the kernel's transform vanishes at all aliases of that period).
+//   4. Standardisation (spectral whitening): subtract the running mean over one
+//      octave of log bins, divide by the running standard deviation (to the
+//      power `whitening`); bins below the mean become 0.
+//   5. NNLS approximate transcription: x >= 0 minimising ||D x - y|| where the
+//      columns of D are note profiles (partials k = 1..partials at k f0 with
+//      amplitude harmonicDecay^(k-1), put through the same window, FFT and
+//      log-frequency mapping, unit L2 norm), one note per semitone from minPitch
+//      to maxPitch. Solved by coordinate descent on the normal equations with a
+//      fixed sweep budget, warm-started from the previous frame.
+//   6. Chroma: treble = note activations weighted by a mid-register profile and
+//      folded to pitch classes; bass = activations weighted by a low-register
+//      profile and by how few notes sound below them (the lowest strong note
+//      dominates). Each normalised as `normalisation` says.
+// Why notes rather than partials: the 3rd harmonic of every note lies a twelfth
+// (a fifth) above it, so plain FFT chroma of piano music leans a fifth up.
+//
+// MIDI (midiChroma): the same frames from note events, so that symbolic input
+// and audio feed the same chord recogniser.
+//
+// Pitch classes: index 0 = C ... 11 = B, as in chord.hpp.
+
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace swarmpaint::music {
+
+struct MidiFile;
+
+enum class ChromaNormalisation {
+    None,  // raw weighted activations (scale follows the whitened spectrum)
+    Max,   // strongest pitch class = 1: the shape independent of loudness and note count
+    L1     // sum over pitch classes = 1: a distribution
+};
+
+struct ChromaConfig {
+    // Hz. The rate of the samples given to process().
+    double sampleRate = 44100;
+    // Samples, a power of two >= 256. 8192 at 44.1 kHz = 186 ms. Its FFT bins
+    // are 5.4 Hz apart, so tones a semitone apart (2 bins with the Hann
+    // window) separate from about F#3 (185 Hz) up; a bass note below that is
+    // recognised through its partials 2..4, which lie there. A chord of a fast
+    // movement (2-4 changes per second) still fills most of a window. 16384
+    // (NNLS Chroma's choice) resolves an octave lower but smears chord changes
+    // over 372 ms and costs 2.5x the time; on synthetic piano chords it was
+    // slightly worse (treble top-k exact 95-96 % vs 96-98 %, bass 100 % both).
+    // 4096 cannot separate semitones below ~F#4.
+    int frameSize = 8192;
+    // Samples, 1..frameSize. 2048 = 46 ms at 44.1 kHz: ~21.5 frames/s, fine
+    // enough for beat tracking to place chord changes on beats.
+    int hop = 2048;
+    // MIDI pitch (rounded to an integer) of the lowest and highest note of the
+    // transcription, and the range of the log-frequency spectrum: A0..C8, the
+    // piano's 88 keys.
+    double minPitch = 21;
+    double maxPitch = 108;
+    // Log-frequency bins per semitone, odd and >= 3. Three (as NNLS Chroma):
+    // the minimum that shows where between two semitones a partial lies
+    // (tuning) and keeps a centre bin per note.
+    int binsPerSemitone = 3;
+    // Estimate the tuning from the signal (a running global estimate). When
+    // false, tuningCents is used as given.
+    bool estimateTuning = true;
+    // Cents relative to A4 = 440 Hz: the tuning assumed when estimateTuning is
+    // false. Unused otherwise.
+    double tuningCents = 0;
+    // Dimensionless, in (0, 1): partial k of a dictionary note has amplitude
+    // harmonicDecay^(k-1). 0.7 (NNLS Chroma's default): close to a piano's
+    // 1/k..1/k^1.5 over the first partials that carry most of the energy.
+    double harmonicDecay = 0.7;
+    // Partials per dictionary note (those above the top of the log spectrum or
+    // the Nyquist frequency are left out). 12: beyond that, piano partials are
+    // weak and detuned by inharmonicity.
+    int partials = 12;
+    // Exponent in [0, 1] on the running standard deviation in the
+    // standardisation: 1 = full whitening (NNLS Chroma's default), 0 = only
+    // subtract the running mean.
+    double whitening = 1.0;
+    // Semitones: the width of the running mean / standard deviation window.
+    // One octave: wider than the peaks of a chord's notes, narrower than the
+    // slope of the spectral envelope (timbre) that whitening is to remove.
+    double whiteningWindow = 12;
+    // Dimensionless: the running standard deviation is floored at this share
+    // of the frame's overall standard deviation (across all log bins), so an
+    // octave holding only leakage is not blown up to the level of the notes.
+    double whiteningFloor = 0.1;
+    // Coordinate-descent sweeps per frame at most (the solver stops earlier
+    // when a sweep changes no activation by more than 1e-4 of the largest).
+    // With the warm start from the previous frame, 30 sweeps converge on a
+    // steady chord; a change of chord needs more, and 30 bounds the cost.
+    int nnlsSweeps = 30;
+    // MIDI pitches: treble chroma takes notes fully from trebleLow to trebleHigh
+    // (C3..C6, the register of chords' middle voices), fading to 0 over
+    // trebleTaper semitones on either side (raised cosine).
+    double trebleLow = 48;
+    double trebleHigh = 84;
+    double trebleTaper = 12;
+    // MIDI pitches: bass chroma takes notes fully from bassLow to bassHigh
+    // (E1..G2, where bass notes of piano music lie), fading to 0 over
+    // bassTaper semitones (so a note is out from bassHigh + bassTaper = G3 up).
+    double bassLow = 28;
+    double bassHigh = 43;
+    double bassTaper = 12;
+    // Dimensionless >= 0: bass chroma weighs a note by
+    // exp(-bassLowestEmphasis * (bass-weighted activation below it) / (largest
+    // bass-weighted activation)), so the lowest strong note dominates the bass
+    // chroma even when a chord tone above it is louder. 0 = no such weighting.
+    double bassLowestEmphasis = 1.0;
+    ChromaNormalisation normalisation = ChromaNormalisation::Max;
+    // RMS amplitude (full scale = 1) between minPitch and maxPitch below which a
+    // frame is silent: chroma all 0, the NNLS warm start cleared, the tuning
+    // estimate not updated. 1e-5 = -100 dBFS, under 16-bit dither.
+    double silenceRms = 1e-5;
+};
+
+struct ChromaFrame {
+    double time = 0;                 // s, the centre of the analysis window
+    std::array<float, 12> treble{};  // pitch classes C..B, normalised (see ChromaConfig)
+    std::array<float, 12> bass{};    // pitch classes C..B, normalised
+    // Audio: RMS amplitude (full scale = 1) of the frame between minPitch and
+    // maxPitch, Hann weighted. MIDI: sum over sounding notes of
+    // velocity / 127 times their decay envelope (0..1). 0 = silence.
+    float energy = 0;
+};
+
+// Streaming chroma from mono audio. Frame i is centred on sample i * hop (the
+// signal is zero-padded by frameSize / 2 before its start and after its end);
+// finish() emits the frames centred before the end, ceil(samples / hop) in all.
+// Frames do not depend on how the signal is cut into blocks.
+// After construction nothing allocates, except the internal frame queue when
+// more than 512 frames wait in it (without a callback, call takeFrames()).
+class ChromaExtractor {
+public:
+    using FrameCallback = std::function<void(const ChromaFrame&)>;
+
+    // Throws std::invalid_argument for a configuration outside the ranges above.
+    explicit ChromaExtractor(const ChromaConfig& config = {});
+    ~ChromaExtractor();
+    ChromaExtractor(ChromaExtractor&&) noexcept;
+    ChromaExtractor& operator=(ChromaExtractor&&) noexcept;
+    ChromaExtractor(const ChromaExtractor&) = delete;
+    ChromaExtractor& operator=(const ChromaExtractor&) = delete;
+
+    // Mono samples at config.sampleRate, full scale +-1, any block size
+    // (also empty). Throws std::logic_error after finish() (until reset()).
+    void process(std::span<const float> samples);
+    // Pads the end with zeros and emits the remaining frames.
+    void finish();
+    // Forgets the signal and the tuning estimate, ready for a new one.
+    void reset();
+
+    // Frames go to the callback as they are made (when set), else to a queue
+    // that takeFrames() appends to `out` and empties; returns how many.
+    void setFrameCallback(FrameCallback callback);
+    std::size_t takeFrames(std::vector<ChromaFrame>& out);
+
+    // Cents relative to A4 = 440 Hz: the tuning used for the latest frame, in
+    // [-50, 50). 0 before any non-silent frame (when estimated).
+    double tuningCents() const;
+    // NNLS activation of each note minPitch..maxPitch in the latest frame
+    // (before chroma weighting; 0 in silence).
+    std::span<const float> noteActivations() const;
+    const ChromaConfig& config() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+// All frames of a whole signal (process + finish).
+std::vector<ChromaFrame> computeChroma(std::span<const float> samples, const ChromaConfig& config = {});
+
+// Frames of a MIDI piece at the audio path's times: frame i at i * hop /
+// sampleRate s, for i = 0 .. ceil(duration * sampleRate / hop) - 1. Each note
+// sounding in [t - hop/2, t + hop/2] adds velocity / 127 times its envelope
+// (0.25 + 0.75 exp(-(time since onset) / 1.5 s): a piano's gentle decay, with a
+// floor so that held notes stay present), averaged over that window (so a note
+// covering half of it counts half), to its pitch's activation. The activations
+// then become treble and bass chroma exactly as the audio path's notes do (the
+// same register profiles, lowest-note emphasis and normalisation, from
+// `profiles`; notes outside minPitch..maxPitch are ignored). hop in samples.
+std::vector<ChromaFrame> midiChroma(const MidiFile& midi, double hop, double sampleRate,
+                                    const ChromaConfig& profiles = {});
+
+}  // namespace swarmpaint::music
