@@ -9,9 +9,15 @@ swarmpaint_add_module(core
     PUBLIC_DEPS Eigen3::Eigen)
 
 # Music analysis (issue 3 builds on this): MIDI files for now.
+# aubio (audio files, beat tracking) comes through pkg-config; linked privately,
+# no public music header includes it.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(AUBIO REQUIRED IMPORTED_TARGET aubio)
 swarmpaint_add_module(music
-    SOURCES music/midi_file.cpp music/chord.cpp music/harmonic_function.cpp
-    PUBLIC_DEPS swarmpaint::core)
+    SOURCES music/midi_file.cpp music/chord.cpp music/harmonic_function.cpp music/chroma.cpp music/fft.cpp
+            music/audio.cpp music/beat_tracker.cpp music/chord_decoder.cpp music/key_finder.cpp music/analyzer.cpp
+    PUBLIC_DEPS swarmpaint::core
+    PRIVATE_DEPS PkgConfig::AUBIO)
 
 swarmpaint_add_module(coverage
     SOURCES coverage/density.cpp coverage/polygon.cpp coverage/integrals.cpp
@@ -38,8 +44,9 @@ target_compile_definitions(swarmpaint_sim PRIVATE
     SWARMPAINT_INSTALL_ASSET_DIR="${SWARMPAINT_INSTALL_ASSET_DIR}")
 
 swarmpaint_add_module(app
-    SOURCES app/cli.cpp app/commands.cpp app/progress.cpp
-    PUBLIC_DEPS swarmpaint::sim)
+    SOURCES app/cli.cpp app/commands.cpp app/analyze_command.cpp app/progress.cpp
+    PUBLIC_DEPS swarmpaint::sim swarmpaint::music
+    PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 add_executable(swarmpaint main.cpp)
 target_link_libraries(swarmpaint PRIVATE swarmpaint::app swarmpaint::options)

@@ -19,6 +19,7 @@ const char* const kUsage = R"(swarmpaint - a simulated robot swarm paints with c
 
 Usage:
   swarmpaint simulate SCENARIO.json [options]   paint a scenario headless into a PNG
+  swarmpaint analyze FILE [options]             chords, key, functions and tempo of audio or MIDI
   swarmpaint setups                             list the paper's 13 robot setups (Table I)
   swarmpaint help [COMMAND]                     this text, or a command's options
   swarmpaint --version
@@ -44,6 +45,22 @@ Options:
   --trace FILE       CSV of every robot's pose, command, masses and centroids
   --trace-every K    write every K-th step to the trace (default 1)
   --quiet            no progress bar
+)";
+
+const char* const kAnalyzeUsage = R"(Usage: swarmpaint analyze FILE [options]
+
+Finds the chords (Harte labels), the global and local keys, each chord's
+harmonic function and the tempo of an audio file (WAV, FLAC, OGG, MP3, ...)
+or a Standard MIDI file.
+
+Options:
+  --lab FILE       chord segments as 'start end label' lines (seconds)
+  --json FILE      everything: key, tempo_bpm, tempo_curve, beats, local_keys,
+                   segments [{start, end, chord, key, function, confidence}]
+  --online         decode chords causally (as for live music)
+  --lag SECONDS    the online decoder's delay (default 0.5)
+  --quiet          no progress bar
+Without --lab or --json the segments are printed.
 )";
 
 [[noreturn]] void usageError(const std::string& message) { throw InputError("", "", message); }
@@ -131,6 +148,52 @@ int simulateCommand(const std::vector<std::string>& args) {
     return runSimulate(o);
 }
 
+int analyzeCommand(const std::vector<std::string>& args) {
+    AnalyzeOptions o;
+    std::vector<std::string> positional;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        std::string arg = args[i];
+        std::string value;
+        bool hasValue = false;
+        if (arg.rfind("--", 0) == 0) {
+            if (const auto eq = arg.find('='); eq != std::string::npos) {
+                value = arg.substr(eq + 1);
+                arg = arg.substr(0, eq);
+                hasValue = true;
+            }
+        }
+        auto take = [&]() -> std::string {
+            if (hasValue) return value;
+            if (i + 1 >= args.size()) usageError(arg + ": needs a value (see 'swarmpaint help analyze')");
+            return args[++i];
+        };
+        if (arg == "--help" || arg == "-h") {
+            std::fputs(kAnalyzeUsage, stdout);
+            return kExitOk;
+        } else if (arg == "--lab") {
+            o.lab = take();
+        } else if (arg == "--json") {
+            o.json = take();
+        } else if (arg == "--online") {
+            o.online = true;
+        } else if (arg == "--lag") {
+            const double lag = parseDouble(arg, take());
+            if (lag < 0.0 || lag > 10.0) usageError("--lag: must be between 0 and 10 seconds");
+            o.lagSeconds = lag;
+        } else if (arg == "--quiet" || arg == "-q") {
+            o.quiet = true;
+        } else if (arg.size() > 1 && arg[0] == '-') {
+            usageError("unknown option '" + arg + "' for analyze (see 'swarmpaint help analyze')");
+        } else {
+            positional.push_back(arg);
+        }
+    }
+    if (positional.empty()) usageError("analyze: missing FILE (see 'swarmpaint help analyze')");
+    if (positional.size() > 1) usageError("analyze: one file at a time, got '" + positional[1] + "' too");
+    o.path = positional[0];
+    return runAnalyze(o);
+}
+
 int dispatch(const std::vector<std::string>& args) {
     if (args.empty()) {
         std::fputs(kUsage, stderr);
@@ -149,11 +212,13 @@ int dispatch(const std::vector<std::string>& args) {
     if (cmd == "help") {
         if (rest.empty()) std::fputs(kUsage, stdout);
         else if (rest[0] == "simulate") std::fputs(kSimulateUsage, stdout);
+        else if (rest[0] == "analyze") std::fputs(kAnalyzeUsage, stdout);
         else if (rest[0] == "setups") std::puts("Usage: swarmpaint setups\n\nLists the paper's Table I setups.");
         else usageError("help: no command '" + rest[0] + "'");
         return kExitOk;
     }
     if (cmd == "simulate") return simulateCommand(rest);
+    if (cmd == "analyze" || cmd == "analyse") return analyzeCommand(rest);
     if (cmd == "setups") {
         if (!rest.empty() && (rest[0] == "--help" || rest[0] == "-h")) {
             std::puts("Usage: swarmpaint setups\n\nLists the paper's Table I setups.");

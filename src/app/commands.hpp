@@ -26,3 +26,18 @@ int runSimulate(const SimulateOptions& options);
 int runListSetups();
 
 }  // namespace swarmpaint::app
+
+namespace swarmpaint::app {
+
+struct AnalyzeOptions {
+    std::string path;
+    std::optional<std::string> lab;
+    std::optional<std::string> json;
+    bool online = false;
+    std::optional<double> lagSeconds;
+    bool quiet = false;
+};
+
+int runAnalyze(const AnalyzeOptions& options);
+
+}  // namespace swarmpaint::app

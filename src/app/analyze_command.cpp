@@ -1,0 +1,117 @@
+// swarmpaint analyze: chords, keys, functions and tempo of an audio or MIDI file.
+#include "commands.hpp"
+
+#include "swarmpaint/app/progress.hpp"
+#include "swarmpaint/core/error.hpp"
+#include "swarmpaint/music/analyzer.hpp"
+#include "swarmpaint/music/audio.hpp"
+#include "swarmpaint/music/midi_file.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+namespace swarmpaint::app {
+namespace {
+
+bool looksLikeMidi(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    char magic[4] = {};
+    in.read(magic, 4);
+    return in.gcount() == 4 && std::string(magic, 4) == "MThd";
+}
+
+nlohmann::json toJson(const music::Analysis& a) {
+    nlohmann::json j;
+    j["key"] = music::toString(a.globalKey);
+    j["tempo_bpm"] = a.tempoBpm;
+    j["duration_s"] = a.duration;
+    auto curve = nlohmann::json::array();
+    for (const auto& [t, bpm] : a.tempoCurve) curve.push_back({t, bpm});
+    j["tempo_curve"] = curve;
+    j["beats"] = a.beats;
+    auto keys = nlohmann::json::array();
+    for (const auto& k : a.localKeys) keys.push_back({{"start", k.start}, {"end", k.end}, {"key", music::toString(k.key)}});
+    j["local_keys"] = keys;
+    auto segs = nlohmann::json::array();
+    for (const auto& s : a.segments) {
+        segs.push_back({{"start", s.start},
+                        {"end", s.end},
+                        {"chord", music::toHarte(s.chord)},
+                        {"key", music::toString(s.key)},
+                        {"function", std::string(music::functionId(s.function))},
+                        {"confidence", s.confidence}});
+    }
+    j["segments"] = segs;
+    return j;
+}
+
+// Writes beside the target and renames: never a half-written file.
+void writeTextAtomically(const std::string& path, const std::string& text) {
+    const std::string temp = path + ".tmp-" + std::to_string(::getpid());
+    {
+        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+        if (!out) throw InputError(path, "", "cannot write the file");
+        out << text;
+        out.flush();
+        if (!out) {
+            std::error_code ec;
+            std::filesystem::remove(temp, ec);
+            throw InputError(path, "", "error while writing (disk full?)");
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(temp, path, ec);
+    if (ec) {
+        std::filesystem::remove(temp, ec);
+        throw InputError(path, "", "cannot move the file into place: " + ec.message());
+    }
+}
+
+void checkFolder(const std::string& path) {
+    const auto dir = std::filesystem::absolute(path).parent_path();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) throw InputError(path, "", "the folder " + dir.string() + " does not exist");
+}
+
+}  // namespace
+
+int runAnalyze(const AnalyzeOptions& o) {
+    if (o.lab) checkFolder(*o.lab);
+    if (o.json) checkFolder(*o.json);
+    {
+        std::error_code ec;
+        if (std::filesystem::is_directory(o.path, ec)) throw InputError(o.path, "", "is a directory, not a file");
+        if (!std::filesystem::exists(o.path, ec)) throw InputError(o.path, "", "no such file");
+    }
+    music::AnalysisOptions options;
+    options.online = o.online;
+    if (o.lagSeconds) options.lagSeconds = *o.lagSeconds;
+
+    const auto start = std::chrono::steady_clock::now();
+    music::Analysis analysis;
+    if (looksLikeMidi(o.path)) {
+        analysis = music::analyseMidi(music::readMidiFile(o.path), options);
+    } else {
+        ProgressBar bar("analysing", 1.0, !o.quiet);
+        const auto samples = music::readAudioFile(o.path, [&](double f) { bar.update(0.3 * f); });
+        if (samples.empty()) throw InputError(o.path, "", "holds no audio samples");
+        analysis = music::analyseAudio(samples, options, [&](double f) { bar.update(0.3 + 0.7 * f); });
+        bar.finish();
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    if (o.lab) writeTextAtomically(*o.lab, music::toLab(analysis));
+    if (o.json) writeTextAtomically(*o.json, toJson(analysis).dump(1) + "\n");
+    std::printf("%s: %s, %.1f BPM, %zu chord segments, %.1f s analysed in %.2f s (%.0fx real time)\n",
+                o.path.c_str(), music::toString(analysis.globalKey).c_str(), analysis.tempoBpm,
+                analysis.segments.size(), analysis.duration, wall, wall > 0.0 ? analysis.duration / wall : 0.0);
+    if (!o.lab && !o.json) std::fputs(music::toLab(analysis).c_str(), stdout);
+    return 0;
+}
+
+}  // namespace swarmpaint::app

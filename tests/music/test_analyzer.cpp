@@ -1,0 +1,131 @@
+// The whole analysis on pieces the tests write: a cadential progression as
+// MIDI and as synthesised piano-like audio.
+#include "swarmpaint/music/analyzer.hpp"
+#include "swarmpaint/music/audio.hpp"
+#include "swarmpaint/music/midi_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace swarmpaint::music {
+namespace {
+
+// I IV V7 I in C major, two seconds a chord, bass an octave below, 3 times.
+MidiFile cadenceMidi() {
+    MidiFile m;
+    m.ticksPerQuarter = 480;
+    m.tempos.push_back({0.0, 0, 500000.0});   // 120 BPM
+    const std::vector<std::vector<int>> chords{{48, 60, 64, 67}, {53, 60, 65, 69}, {43, 59, 62, 65, 67}, {48, 60, 64, 67}};
+    double t = 0.0;
+    for (int rep = 0; rep < 3; ++rep) {
+        for (const auto& c : chords) {
+            for (int p : c) m.notes.push_back({t, t + 1.95, p, 80, 0, 0});
+            t += 2.0;
+        }
+    }
+    m.duration = t;
+    return m;
+}
+
+// A small additive piano-like synth: partials 1/k, slight inharmonicity, decay.
+std::vector<float> synth(const MidiFile& m) {
+    const double rate = kAnalysisRate;
+    std::vector<float> out(static_cast<std::size_t>((m.duration + 0.5) * rate), 0.0f);
+    for (const auto& n : m.notes) {
+        const double f0 = 440.0 * std::pow(2.0, (n.pitch - 69) / 12.0);
+        const auto a = static_cast<std::size_t>(n.start * rate), b = static_cast<std::size_t>(n.end * rate);
+        for (int k = 1; k <= 8; ++k) {
+            const double f = k * f0 * std::sqrt(1.0 + 1e-4 * k * k);
+            if (f > 0.45 * rate) break;
+            for (std::size_t i = a; i < b && i < out.size(); ++i) {
+                const double t = static_cast<double>(i - a) / rate;
+                out[i] += static_cast<float>(0.03 / k * std::exp(-t / 1.2) * std::min(1.0, t / 0.005) *
+                                             std::sin(2.0 * std::numbers::pi * f * t));
+            }
+        }
+    }
+    return out;
+}
+
+// Share of the time where the analysis's chord equals `expected(t)`.
+template <typename F>
+double agreement(const Analysis& a, F expected) {
+    int right = 0, total = 0;
+    for (double t = 0.25; t < a.duration - 0.25; t += 0.1) {
+        ++total;
+        for (const auto& s : a.segments) {
+            if (t >= s.start && t < s.end) {
+                right += s.chord == expected(t);
+                break;
+            }
+        }
+    }
+    return static_cast<double>(right) / total;
+}
+
+Chord expectedChord(double t) {
+    switch (static_cast<int>(t / 2.0) % 4) {
+        case 0: case 3: return makeChord(0, ChordQuality::Maj);
+        case 1: return makeChord(5, ChordQuality::Maj);
+        default: return makeChord(7, ChordQuality::Dom7);
+    }
+}
+
+TEST(Analyzer, MidiCadenceGivesChordsKeyAndFunctions) {
+    const Analysis a = analyseMidi(cadenceMidi());
+    EXPECT_EQ(toString(a.globalKey), "C major");
+    EXPECT_DOUBLE_EQ(a.tempoBpm, 120.0);
+    EXPECT_GE(agreement(a, expectedChord), 0.85);
+    bool sawSeventh = false, sawTonic = false;
+    for (const auto& s : a.segments) {
+        sawSeventh = sawSeventh || s.function == HarmonicFunction::Seventh;
+        sawTonic = sawTonic || s.function == HarmonicFunction::MajorTonic;
+    }
+    EXPECT_TRUE(sawSeventh);
+    EXPECT_TRUE(sawTonic);
+}
+
+TEST(Analyzer, AudioCadenceGivesChordsAndKey) {
+    const MidiFile m = cadenceMidi();
+    const auto audio = synth(m);
+    const Analysis a = analyseAudio(audio);
+    EXPECT_EQ(toString(a.globalKey), "C major");
+    EXPECT_GE(agreement(a, expectedChord), 0.75);
+}
+
+TEST(Analyzer, OnlineStaysCloseToOffline) {
+    const auto audio = synth(cadenceMidi());
+    AnalysisOptions online;
+    online.online = true;
+    const double off = agreement(analyseAudio(audio), expectedChord);
+    const double on = agreement(analyseAudio(audio, online), expectedChord);
+    EXPECT_GE(on, off - 0.05);
+}
+
+TEST(Analyzer, SilenceIsNoChord) {
+    const std::vector<float> silence(static_cast<std::size_t>(3 * kAnalysisRate), 0.0f);
+    const Analysis a = analyseAudio(silence);
+    for (const auto& s : a.segments) EXPECT_TRUE(s.chord.isNoChord()) << toHarte(s.chord);
+}
+
+TEST(Analyzer, LabHasOneLinePerSegment) {
+    const Analysis a = analyseMidi(cadenceMidi());
+    const std::string lab = toLab(a);
+    EXPECT_EQ(static_cast<std::size_t>(std::count(lab.begin(), lab.end(), '\n')), a.segments.size());
+    EXPECT_EQ(lab.rfind("0.000000\t", 0), 0u);
+}
+
+TEST(BeatLevel, SlowMusicIsNotReadAtFourTimesItsBeat) {
+    // A 33 BPM adagio tracked at 132 (4x) with chords lasting about two beats:
+    // the choice must land on 33 or 66 (x1 or x2 of the beat), never 132.
+    const double chosen = chooseBeatLevel(132.0, 3.6);
+    EXPECT_TRUE(std::abs(chosen - 33.0) < 1.0 || std::abs(chosen - 66.0) < 1.0) << chosen;
+    // An allegro tracked at its beat with chords changing every beat or two stays.
+    EXPECT_NEAR(chooseBeatLevel(140.0, 0.8), 140.0, 1e-9);
+    EXPECT_EQ(chooseBeatLevel(0.0, 1.0), 0.0);
+}
+
+}  // namespace
+}  // namespace swarmpaint::music
