@@ -8,9 +8,15 @@
 namespace swarmpaint::music {
 namespace {
 
-// Krumhansl & Kessler (1982) probe-tone ratings, tonic first.
-constexpr std::array<double, 12> kMajorProfile{6.35, 2.23, 3.48, 2.33, 4.38, 4.09, 2.52, 5.19, 2.39, 3.66, 2.29, 2.88};
-constexpr std::array<double, 12> kMinorProfile{6.33, 2.68, 3.52, 5.38, 2.60, 3.53, 2.54, 4.75, 3.98, 2.69, 3.34, 3.17};
+// Temperley's profiles from the Kostka-Payne corpus (Music and Probability,
+// 2007), tonic first: the share of segments in which each scale degree
+// sounds. They separate a key from its parallel far better than Krumhansl &
+// Kessler's probe-tone ratings (the minor third: 0.082 in major, 0.618 in
+// minor), which read an A minor i-V7 vamp as A major.
+constexpr std::array<double, 12> kMajorProfile{0.748, 0.060, 0.488, 0.082, 0.670, 0.460,
+                                               0.096, 0.715, 0.104, 0.366, 0.057, 0.400};
+constexpr std::array<double, 12> kMinorProfile{0.712, 0.084, 0.474, 0.618, 0.049, 0.460,
+                                               0.105, 0.747, 0.404, 0.067, 0.133, 0.330};
 
 struct LogProfiles {
     std::array<std::array<double, 12>, 24> logp{};

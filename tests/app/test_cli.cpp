@@ -3,11 +3,14 @@
 #include "testing.hpp"
 
 #include "swarmpaint/canvas/image.hpp"
+#include "swarmpaint/music/audio.hpp"
+#include "swarmpaint/music/midi_file.hpp"
 
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -98,6 +101,41 @@ TEST(Cli, SetupOptionReplacesTheRobots) {
     EXPECT_NE(r.out.find("12 robots"), std::string::npos) << r.out;
 }
 
+TEST(Cli, AnalyzeWritesLabAndJsonForMidiAndAudio) {
+    const auto dir = swarmpaint::testing::scratchDir("cli-analyze");
+    swarmpaint::music::MidiFile m;
+    m.tempos.push_back({0.0, 0, 600000.0});   // 100 BPM
+    double t = 0.0;
+    for (int rep = 0; rep < 4; ++rep) {
+        for (const auto& chord : std::vector<std::vector<int>>{{45, 57, 60, 64}, {40, 56, 59, 62, 64}}) {
+            for (int p : chord) m.notes.push_back({t, t + 1.9, p, 90, 0, 0});
+            t += 2.0;
+        }
+    }
+    m.duration = t;
+    swarmpaint::music::writeMidiFile((dir / "a-minor.mid").string(), m);
+    const Result r = run("analyze a-minor.mid --lab a.lab --json a.json", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string json = slurp(dir / "a.json");
+    EXPECT_NE(json.find("\"key\": \"A minor\""), std::string::npos) << json.substr(0, 200);
+    EXPECT_NE(json.find("\"tempo_bpm\": 100"), std::string::npos);
+    EXPECT_NE(json.find("\"function\""), std::string::npos);
+    EXPECT_NE(slurp(dir / "a.lab").find("A:min"), std::string::npos);
+
+    // The same notes as audio (a plain sine per note is enough for the plumbing).
+    std::vector<float> audio(static_cast<std::size_t>(t * 44100.0), 0.0f);
+    for (const auto& n : m.notes) {
+        const double f = 440.0 * std::pow(2.0, (n.pitch - 69) / 12.0);
+        for (auto i = static_cast<std::size_t>(n.start * 44100.0); i < static_cast<std::size_t>(n.end * 44100.0); ++i) {
+            audio[i] += static_cast<float>(0.05 * std::sin(2.0 * 3.14159265358979 * f * static_cast<double>(i) / 44100.0));
+        }
+    }
+    swarmpaint::music::writeWav((dir / "a-minor.wav").string(), audio, 44100.0);
+    const Result w = run("analyze a-minor.wav --json w.json --quiet", dir);
+    ASSERT_EQ(w.code, 0) << w.err;
+    EXPECT_NE(slurp(dir / "w.json").find("\"segments\""), std::string::npos);
+}
+
 struct BadRun {
     const char* args;
     const char* expected;
@@ -116,8 +154,8 @@ TEST_P(CliBadInput, ExitsTwoWithOneLineAndWritesNothing) {
     std::ofstream(dir / "in" / "noise.json") << std::string("\x89PNG\r\n\x1a\n\x00\x01", 10);
     std::string args = GetParam().args;
     for (std::size_t p; (p = args.find("SCEN")) != std::string::npos;) args.replace(p, 4, "'" + scenario() + "'");
-    if (args.find("--out") == std::string::npos) args += " --out out.png";
-    const Result r = run(args + " --trace out.csv --quiet", dir);
+    if (args.find("--out") == std::string::npos && args.rfind("analyze", 0) != 0) args += " --out out.png";
+    const Result r = run(args + (args.rfind("analyze", 0) == 0 ? " --quiet" : " --trace out.csv --quiet"), dir);
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_NE(r.err.find(GetParam().expected), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -144,7 +182,13 @@ INSTANTIATE_TEST_SUITE_P(
                       BadRun{"simulate SCEN --frobnicate", "unknown option '--frobnicate'"},
                       BadRun{"simulate", "missing SCENARIO.json"},
                       BadRun{"paint SCEN", "unknown command 'paint'"},
-                      BadRun{"simulate SCEN --seconds 0.1 --out /nonexistent/dir/x.png", "does not exist"}),
+                      BadRun{"simulate SCEN --seconds 0.1 --out /nonexistent/dir/x.png", "does not exist"},
+                      BadRun{"analyze /nonexistent.wav", "/nonexistent.wav: no such file"},
+                      BadRun{"analyze in/broken.json", "in/broken.json"},
+                      BadRun{"analyze in", "is a directory"},
+                      BadRun{"analyze in/noise.json --lab /nonexistent/dir/x.lab", "does not exist"},
+                      BadRun{"analyze", "missing FILE"},
+                      BadRun{"analyze SCEN --lag -1", "--lag: must be between 0 and 10"}),
     [](const ::testing::TestParamInfo<BadRun>& param) {
         std::string n = std::to_string(param.index) + "_" + param.param.args;
         for (char& ch : n) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';

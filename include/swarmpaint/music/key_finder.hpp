@@ -2,8 +2,8 @@
 // Keys from chroma: the global key of a piece and its local keys
 // (modulations), major and minor.
 //
-// Each key has a pitch-class profile (Krumhansl & Kessler's probe-tone
-// ratings, rotated to the tonic, scaled to sum 1). The global key maximises
+// Each key has a pitch-class profile (Temperley's Kostka-Payne profiles,
+// rotated to the tonic, scaled to sum 1). The global key maximises
 // the log-likelihood of the piece's summed chroma (treble plus weighted
 // bass) under the profile. Local keys come from a 24-state hidden Markov
 // model over blocks of about a second: emission = concentration x
