@@ -34,8 +34,8 @@ struct ChordModelConfig {
     // Inversions: chords may have their 3rd or 5th in the bass (and the 7th
     // or 6th for four-note chords) besides the root.
     bool inversions = true;
-    double trebleWeight = 12.0;      // concentration of the treble term (frames are ~46 ms)
-    double bassWeight = 4.0;         // concentration of the bass term
+    double trebleWeight = 3.0;       // concentration of the treble term per ~46 ms frame
+    double bassWeight = 1.0;         // concentration of the bass term per frame
     double toneFloor = 0.25;         // share of the treble profile outside the chord's tones (real chroma carries passing notes and partials)
     double bassFloor = 0.35;         // share of the bass profile off the bass note
     double meanChordSeconds = 1.2;   // expected time between chord changes
