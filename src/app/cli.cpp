@@ -86,25 +86,53 @@ long long parseInteger(const std::string& option, const std::string& text, long 
     return v;
 }
 
+// Walks a command's arguments: options as "--name value" or "--name=value",
+// the rest positional.
+class ArgWalker {
+public:
+    ArgWalker(const std::vector<std::string>& args, std::string command) : m_args(args), m_command(std::move(command)) {}
+
+    // Moves to the next argument; false at the end.
+    bool next() {
+        if (m_i >= m_args.size()) return false;
+        m_arg = m_args[m_i++];
+        m_hasValue = false;
+        if (m_arg.rfind("--", 0) == 0) {
+            if (const auto eq = m_arg.find('='); eq != std::string::npos) {
+                m_value = m_arg.substr(eq + 1);
+                m_arg = m_arg.substr(0, eq);
+                m_hasValue = true;
+            }
+        }
+        return true;
+    }
+    const std::string& arg() const { return m_arg; }
+    bool isOption() const { return m_arg.size() > 1 && m_arg[0] == '-'; }
+    // The current option's value (after '=' or the next argument).
+    std::string value() {
+        if (m_hasValue) return m_value;
+        if (m_i >= m_args.size()) usageError(m_arg + ": needs a value (see 'swarmpaint help " + m_command + "')");
+        return m_args[m_i++];
+    }
+    [[noreturn]] void unknown() const {
+        usageError("unknown option '" + m_arg + "' for " + m_command + " (see 'swarmpaint help " + m_command + "')");
+    }
+
+private:
+    const std::vector<std::string>& m_args;
+    std::string m_command;
+    std::size_t m_i = 0;
+    std::string m_arg, m_value;
+    bool m_hasValue = false;
+};
+
 int simulateCommand(const std::vector<std::string>& args) {
     SimulateOptions o;
     std::vector<std::string> positional;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        std::string arg = args[i];
-        std::string value;
-        bool hasValue = false;
-        if (arg.rfind("--", 0) == 0) {
-            if (const auto eq = arg.find('='); eq != std::string::npos) {
-                value = arg.substr(eq + 1);
-                arg = arg.substr(0, eq);
-                hasValue = true;
-            }
-        }
-        auto take = [&]() -> std::string {
-            if (hasValue) return value;
-            if (i + 1 >= args.size()) usageError(arg + ": needs a value (see 'swarmpaint help simulate')");
-            return args[++i];
-        };
+    ArgWalker w(args, "simulate");
+    while (w.next()) {
+        const std::string& arg = w.arg();
+        auto take = [&] { return w.value(); };
         if (arg == "--help" || arg == "-h") {
             std::fputs(kSimulateUsage, stdout);
             return kExitOk;
@@ -121,9 +149,9 @@ int simulateCommand(const std::vector<std::string>& args) {
             if (L <= 0.0) usageError("--L: must be > 0 metres");
             o.L = L;
         } else if (arg == "--width") {
-            const double w = parseDouble(arg, take());
-            if (w < 0.0) usageError("--width: must be >= 0");
-            o.trailWidth = w;
+            const double width = parseDouble(arg, take());
+            if (width < 0.0) usageError("--width: must be >= 0");
+            o.trailWidth = width;
         } else if (arg == "--light") {
             o.light = true;
         } else if (arg == "--size") {
@@ -136,8 +164,8 @@ int simulateCommand(const std::vector<std::string>& args) {
             o.traceEvery = static_cast<int>(parseInteger(arg, take(), 1, 1000000));
         } else if (arg == "--quiet" || arg == "-q") {
             o.quiet = true;
-        } else if (arg.size() > 1 && arg[0] == '-') {
-            usageError("unknown option '" + arg + "' for simulate (see 'swarmpaint help simulate')");
+        } else if (w.isOption()) {
+            w.unknown();
         } else {
             positional.push_back(arg);
         }
@@ -151,22 +179,10 @@ int simulateCommand(const std::vector<std::string>& args) {
 int analyzeCommand(const std::vector<std::string>& args) {
     AnalyzeOptions o;
     std::vector<std::string> positional;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        std::string arg = args[i];
-        std::string value;
-        bool hasValue = false;
-        if (arg.rfind("--", 0) == 0) {
-            if (const auto eq = arg.find('='); eq != std::string::npos) {
-                value = arg.substr(eq + 1);
-                arg = arg.substr(0, eq);
-                hasValue = true;
-            }
-        }
-        auto take = [&]() -> std::string {
-            if (hasValue) return value;
-            if (i + 1 >= args.size()) usageError(arg + ": needs a value (see 'swarmpaint help analyze')");
-            return args[++i];
-        };
+    ArgWalker w(args, "analyze");
+    while (w.next()) {
+        const std::string& arg = w.arg();
+        auto take = [&] { return w.value(); };
         if (arg == "--help" || arg == "-h") {
             std::fputs(kAnalyzeUsage, stdout);
             return kExitOk;
@@ -182,8 +198,8 @@ int analyzeCommand(const std::vector<std::string>& args) {
             o.lagSeconds = lag;
         } else if (arg == "--quiet" || arg == "-q") {
             o.quiet = true;
-        } else if (arg.size() > 1 && arg[0] == '-') {
-            usageError("unknown option '" + arg + "' for analyze (see 'swarmpaint help analyze')");
+        } else if (w.isOption()) {
+            w.unknown();
         } else {
             positional.push_back(arg);
         }
