@@ -114,6 +114,13 @@ public:
         if (m_i >= m_args.size()) usageError(m_arg + ": needs a value (see 'swarmpaint help " + m_command + "')");
         return m_args[m_i++];
     }
+    // The one positional argument of the command, named `what` in messages.
+    static std::string single(const std::vector<std::string>& positional, const std::string& command,
+                              const std::string& what) {
+        if (positional.empty()) usageError(command + ": missing " + what + " (see 'swarmpaint help " + command + "')");
+        if (positional.size() > 1) usageError(command + ": one " + what + " at a time, got '" + positional[1] + "' too");
+        return positional[0];
+    }
     [[noreturn]] void unknown() const {
         usageError("unknown option '" + m_arg + "' for " + m_command + " (see 'swarmpaint help " + m_command + "')");
     }
@@ -170,9 +177,7 @@ int simulateCommand(const std::vector<std::string>& args) {
             positional.push_back(arg);
         }
     }
-    if (positional.empty()) usageError("simulate: missing SCENARIO.json (see 'swarmpaint help simulate')");
-    if (positional.size() > 1) usageError("simulate: one scenario at a time, got '" + positional[1] + "' too");
-    o.scenarioPath = positional[0];
+    o.scenarioPath = ArgWalker::single(positional, "simulate", "SCENARIO.json");
     return runSimulate(o);
 }
 
@@ -204,9 +209,7 @@ int analyzeCommand(const std::vector<std::string>& args) {
             positional.push_back(arg);
         }
     }
-    if (positional.empty()) usageError("analyze: missing FILE (see 'swarmpaint help analyze')");
-    if (positional.size() > 1) usageError("analyze: one file at a time, got '" + positional[1] + "' too");
-    o.path = positional[0];
+    o.path = ArgWalker::single(positional, "analyze", "FILE");
     return runAnalyze(o);
 }
 
