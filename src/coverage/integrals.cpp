@@ -83,21 +83,24 @@
 //  * the pole pair of (2) at distance |M| from the midpoint: the error of
 //    1/((x - x0)^2 + y0^2) over the worst direction, |(x0, y0)| = |M|/l;
 //  * the integrand of (3) behaves as the curvature term alone.
-//  The rule is the smallest n meeting all of these; brute-force checks
-//  against long-double references over ~2e5 random panels found errors
-//  within a few times the tolerance (and below 0.3 of it at ten times the
-//  tolerance).
+//  The rule is the smallest n meeting all of these; against long-double
+//  references over ~2e5 random panels its errors stayed within ~4 times the
+//  tolerance, which the levels below allow for.
 // Tolerances (relative to the panel's own integrals) are decimal levels: the
 // cell's is 10^-kBaseLevel times min(1, area in sigma^2), which keeps what
 // survives the cancellations above at ~1e-10 and below (measured against the
 // long-double references of the tests: mass and centroid/size within ~1e-10
 // over random cells, mostly ~1e-12). A panel whose largest exp(-w/2) is
 // e^{-D} of the cell's largest (D = (w_min - r0^2)/2) may have e^{D} times
-// that tolerance for (2) and the moment (not for (3), which does not decay).
-// Panels are limited to l <= 2, l |c| <= 16 and, for (2), l <= |M|/2 (the
-// rules then have at most 24 nodes). Parts of (2) beyond the cut, where w
-// exceeds r0^2 + 2 kTailExponent, are dropped (below e^{-37} ≈ 8.5e-17 of
-// the largest integrand on the boundary).
+// that tolerance for (2) and the moment (not for (3), which does not decay);
+// where r0 is not computed (winding form from the box) an upper bound, the
+// smallest |z| over the vertices, stands for it, and a cell whose box spans
+// less than a decade of exp(-w/2) is not relaxed at all. Panels are limited
+// to l <= 2, l |c| <= 16 and, for (2), l <= |M|/2 (the rules then have at
+// most 24 nodes). Parts of (2) beyond the cut, where w exceeds
+// r0^2 + 2 kTailExponent, are dropped (below e^{-37} ≈ 8.5e-17 of the largest
+// integrand on the boundary). Owen's T is the integral (2) over one edge and
+// uses the same panels at the strictest level.
 //
 // Evaluation. The nodes of many panels are queued (NodeBatch) and evaluated
 // together, so that the exps of different panels overlap in the processor;
@@ -105,12 +108,13 @@
 // exp(-w/2) comes from an inline table-driven exp (expNegative, two at a
 // time for the symmetric node pairs; within ~2 ulp); the integrand of (3)
 // from the series of (1 - e^{-x})/x for w < kSeriesBelow, where 1 - exp
-// would cancel.
+// would cancel. Nothing is allocated.
 //
 // Tiny cells (area below kTinyArea sigma^2): the fan of triangles from the
 // first vertex, each by a collapsed product Gauss rule, in coordinates
-// relative to that vertex. N > 0 there, so nothing cancels and the centroid
-// keeps its accuracy relative to the cell however small the cell is.
+// relative to that vertex (integrateTiny). N > 0 there, so nothing cancels
+// and the centroid keeps its accuracy relative to the cell however small the
+// cell is.
 //
 // Degenerate input (fewer than 3 distinct vertices, zero area up to
 // round-off, clockwise) gives zero moments. The mass is clamped to [0, 1].

@@ -382,7 +382,7 @@ void checkRectangle(const RectCase& c, ErrorLog& log, double tol) {
 }
 
 TEST(IntegrateRectangle, MatchesErfProducts) {
-    // Relative error 1e-9 required (the method gives ~1e-13).
+    // Relative error 1e-9 required (the method aims at ~1e-10 and below).
     ErrorLog log{"rectangles"};
     const Rect unit{Vec2(0.0, 0.0), Vec2(1.0, 1.0)};
     const Rect offsetRect{Vec2(2.0, -1.0), Vec2(3.5, 0.25)};
@@ -472,6 +472,166 @@ TEST(IntegratePolygon, TriangleAndHexagonMatchSlicedReference) {
     for (const Gaussian& g : gs) {
         checkPolygon("triangle", triangle, g, log, 1e-9);
         checkPolygon("hexagon", hexagon, g, log, 1e-9);
+    }
+}
+
+// Distance of the computed centroid from the reference's, relative to the
+// cell's size (the accuracy the control law needs).
+double centroidErr(const CellMoments& got, const RefMoments& want, double size) {
+    const LD cx = want.mx / want.mass;
+    const LD cy = want.my / want.mass;
+    const Vec2 c = got.centroid(Vec2(std::numeric_limits<double>::max(), 0.0));
+    return static_cast<double>(std::hypot(LD(c.x()) - cx, LD(c.y()) - cy) / size);
+}
+
+double diameter(const Polygon& poly) {
+    double size = 0.0;
+    for (const Vec2& p : poly) {
+        for (const Vec2& q : poly) {
+            size = std::max(size, (p - q).norm());
+        }
+    }
+    return size;
+}
+
+// Mass, first moments and centroid of one case against the sliced reference.
+void checkCentroid(const char* what, const Polygon& poly, const Gaussian& g, ErrorLog& log, double tol) {
+    const CellMoments got = integrate(poly, g);
+    const RefMoments want = polygonReference(poly, g);
+    const double size = diameter(poly);
+    const double em = relErr(got.mass, want.mass);
+    const double ex = momentErr(got.firstMoment.x(), want.mx, want.mass, size);
+    const double ey = momentErr(got.firstMoment.y(), want.my, want.mass, size);
+    const double ec = centroidErr(got, want, size);
+    EXPECT_LE(em, tol) << what << " mass " << got.mass << " vs " << static_cast<double>(want.mass) << " sigma "
+                       << g.sigma.transpose() << " mean " << g.mean.transpose();
+    EXPECT_LE(std::max(ex, ey), tol) << what << " moments, sigma " << g.sigma.transpose();
+    EXPECT_LE(ec, tol) << what << " centroid, sigma " << g.sigma.transpose() << " mean " << g.mean.transpose();
+    log.add(std::max({em, ex, ey, ec}));
+}
+
+TEST(IntegratePolygon, RandomCellsMatchSlicedReference) {
+    // Random convex cells (a square clipped by random half-planes, 3-10
+    // vertices) against random anisotropic Gaussians: the mean inside, within
+    // 3 sigma, or 3-30 sigma away; cells of 0.05-0.5 sigma (as in a swarm of a
+    // thousand robots), of 0.1-30 sigma, and small ones of 0.001-0.03 sigma
+    // (smaller ones are beyond the reference's accuracy; see TinyCells...).
+    // Mass, moments and centroid (relative to the cell size) within 1e-9.
+    // Fixed LCG.
+    ErrorLog log{"random cells"};
+    std::uint64_t state = 2024;
+    auto uniform = [&state]() {
+        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+        return static_cast<double>(state >> 11) * 0x1.0p-53;
+    };
+    int checked = 0;
+    for (int i = 0; i < 150; ++i) {
+        Polygon cell = rectanglePolygon(Rect{Vec2(-1.0, -1.0), Vec2(1.0, 1.0)});
+        Polygon scratch;
+        const int cuts = 1 + static_cast<int>(7.0 * uniform());
+        for (int k = 0; k < cuts; ++k) {
+            const double a = 2.0 * std::numbers::pi * uniform();
+            clipHalfPlane(cell, Vec2(std::cos(a), std::sin(a)), 0.2 + 0.8 * uniform(), scratch);
+        }
+        if (cell.size() < 3) {
+            continue;
+        }
+        const double size = diameter(cell);
+        // Cell size over sigma, by regime.
+        const int regime = i % 3;
+        const double ratio = regime == 0   ? std::pow(10.0, -1.3 + 1.0 * uniform())   // 0.05-0.5
+                             : regime == 1 ? std::pow(10.0, -1.0 + 2.5 * uniform())   // 0.1-30
+                                           : std::pow(10.0, -3.0 + 1.5 * uniform());  // 0.001-0.03
+        const double s = size / ratio;
+        const double sx = s * std::pow(10.0, 0.5 * (uniform() - 0.5));
+        const double sy = s * std::pow(10.0, 0.5 * (uniform() - 0.5));
+        // Mean: inside, or offset from a vertex by 0-3 or 3-30 sigma.
+        Vec2 mean = geometricCentroid(cell);
+        const int where = (i / 3) % 3;
+        if (where > 0) {
+            const double distance = where == 1 ? 3.0 * uniform() : 3.0 + 27.0 * uniform();
+            const double a = 2.0 * std::numbers::pi * uniform();
+            const Vec2& v = cell[static_cast<std::size_t>(uniform() * static_cast<double>(cell.size())) % cell.size()];
+            mean = v + distance * Vec2(sx * std::cos(a), sy * std::sin(a));
+        } else {
+            mean += 0.3 * size * Vec2(uniform() - 0.5, uniform() - 0.5);
+        }
+        const Gaussian g = makeGaussian(mean.x(), mean.y(), sx, sy, 0.5 + uniform());
+        if (polygonReference(cell, g).mass < 1e-280L) {
+            continue;  // underflow territory
+        }
+        checkCentroid("random cell", cell, g, log, 1e-9);
+        ++checked;
+    }
+    EXPECT_GE(checked, 140);
+}
+
+TEST(IntegratePolygon, TinyCellsKeepTheirCentroid) {
+    // Hexagons of 1e-4 and 1e-6 sigma (near the origin of the plane, so that
+    // their coordinates resolve them), at and away from the mean. Green's
+    // theorem sums would lose ~1e-16/(area in sigma^2) of the centroid's
+    // accuracy relative to the cell; it must stay within 1e-9. Reference:
+    // with c the cell's centroid, J its central second moments / area, and
+    // (standardised) z_c, the expansion of the Gaussian about c gives
+    //   centroid = c + J grad log phi(c),  grad log phi = -(z_c,x/sx, z_c,y/sy),
+    //   mass = K N(z_c) A_s (1 + tr((z_c z_c^T - I) J_s)/2),
+    // (A_s, J_s standardised) with relative errors ~ (|z_c| d)^2 |z_c| d
+    // (odd central moments of a hexagon vanish): below 1e-11 here.
+    ErrorLog log{"tiny cells"};
+    for (double scale : {1e-4, 1e-6}) {
+        const Polygon hexagon = regularPolygon(6, Vec2(1e-3, -2e-3), 0.5 * scale, 0.4);
+        // Area, centroid and central second moments by the triangle fan, in long double.
+        LD area = 0;
+        LD cx = 0;
+        LD cy = 0;
+        LD ixx = 0;
+        LD iyy = 0;
+        LD ixy = 0;
+        const LD x0 = hexagon[0].x();
+        const LD y0 = hexagon[0].y();
+        for (std::size_t i = 1; i + 1 < hexagon.size(); ++i) {
+            const LD ax = hexagon[i].x() - x0;
+            const LD ay = hexagon[i].y() - y0;
+            const LD bx = hexagon[i + 1].x() - x0;
+            const LD by = hexagon[i + 1].y() - y0;
+            const LD a = (ax * by - ay * bx) / 2;
+            area += a;
+            cx += a * (ax + bx) / 3;
+            cy += a * (ay + by) / 3;
+            ixx += a * (ax * ax + ax * bx + bx * bx) / 6;
+            iyy += a * (ay * ay + ay * by + by * by) / 6;
+            ixy += a * (2 * ax * ay + ax * by + bx * ay + 2 * bx * by) / 12;
+        }
+        cx /= area;
+        cy /= area;
+        ixx = ixx / area - cx * cx;
+        iyy = iyy / area - cy * cy;
+        ixy = ixy / area - cx * cy;
+        for (double distance : {0.0, 0.4, 2.0, 5.0, 12.0}) {
+            for (double angle : {0.3, 2.0}) {
+                const double sx = 1.0;
+                const double sy = 0.6;
+                const double k = 1.7;
+                const Gaussian g = makeGaussian(1e-3 - distance * sx * std::cos(angle),
+                                                -2e-3 - distance * sy * std::sin(angle), sx, sy, k);
+                const LD zx = (x0 + cx - g.mean.x()) / sx;
+                const LD zy = (y0 + cy - g.mean.y()) / sy;
+                const LD wantX = x0 + cx - (ixx * zx / sx + ixy * zy / sy);
+                const LD wantY = y0 + cy - (ixy * zx / sx + iyy * zy / sy);
+                // tr((z z^T - I) J_s) with J_s = J scaled by 1/(s s^T).
+                const LD trace = (zx * zx - 1) * ixx / (sx * sx) + 2 * zx * zy * ixy / (sx * sy) +
+                                 (zy * zy - 1) * iyy / (sy * sy);
+                const LD wantMass = k * std::exp(-(zx * zx + zy * zy) / 2) / (2 * kPiL) * area / (sx * sy) *
+                                    (1 + trace / 2);
+                const CellMoments got = integrate(hexagon, g);
+                const Vec2 c = got.centroid(Vec2::Zero());
+                const double ec = static_cast<double>(std::hypot(LD(c.x()) - wantX, LD(c.y()) - wantY) / scale);
+                const double em = relErr(got.mass, wantMass);
+                EXPECT_LE(ec, 1e-9) << "scale " << scale << " distance " << distance;
+                EXPECT_LE(em, 1e-9) << "scale " << scale << " distance " << distance;
+                log.add(std::max(ec, em));
+            }
+        }
     }
 }
 
@@ -584,8 +744,8 @@ TEST(IntegrateProperties, RepeatedVerticesDoNotMatter) {
     EXPECT_NEAR(a.firstMoment.y(), b.firstMoment.y(), 1e-15);
 }
 
-TEST(IntegrateProperties, ManyVerticesUseTheFallbackBuffer) {
-    // 100 vertices (more than the fixed buffer): a near-circle against its reference.
+TEST(IntegrateProperties, ManyVertices) {
+    // 100 vertices: a near-circle against its reference.
     ErrorLog log{"100-gon"};
     const Polygon circle = regularPolygon(100, Vec2(0.1, 0.2), 1.0, 0.0);
     checkPolygon("100-gon", circle, makeGaussian(0.4, 0.1, 0.5, 0.3), log, 1e-9);
@@ -626,6 +786,31 @@ TEST(Density, SeveralGaussiansSum) {
     }
     EXPECT_LE(relErr(got.mass, refMass), 1e-12);
     EXPECT_EQ(integrate(cell, PigmentDensity{}).mass, 0.0);
+}
+
+TEST(Density, NegligibleGaussiansOnlyAreSkipped) {
+    // A Gaussian whose mass on the cell is below 1e-12 of the others' may be
+    // left out (its bound is ~1e-15 of theirs here); one with a small but not
+    // negligible mass (4e-4 of the others') must be in, whatever the order.
+    const Polygon cell = rectanglePolygon(Rect{Vec2(0.0, 0.0), Vec2(1.0, 1.0)});
+    const Gaussian main = makeGaussian(0.5, 0.5, 0.3, 0.3, 1.0);
+    const Gaussian negligible = makeGaussian(-2.5, 0.5, 0.3, 0.3, 1.0);
+    const Gaussian small = makeGaussian(-1.0, 0.5, 0.3, 0.3, 1.0);
+    CellMoments expected = integrate(cell, main);
+    expected += integrate(cell, negligible);
+    expected += integrate(cell, small);
+    ASSERT_GT(integrate(cell, small).mass, 1e-4 * expected.mass);
+    ASSERT_LT(integrate(cell, negligible).mass, 1e-13 * expected.mass);
+    const std::vector<std::vector<Gaussian>> orders = {
+        {main, negligible, small}, {negligible, small, main}, {small, main, negligible}};
+    for (const auto& terms : orders) {
+        PigmentDensity d;
+        d.terms = terms;
+        const CellMoments got = integrate(cell, d);
+        EXPECT_NEAR(got.mass, expected.mass, 1e-12 * expected.mass);
+        EXPECT_NEAR(got.firstMoment.x(), expected.firstMoment.x(), 1e-12 * expected.mass);
+        EXPECT_NEAR(got.firstMoment.y(), expected.firstMoment.y(), 1e-12 * expected.mass);
+    }
 }
 
 // ---------------------------------------------------------------- polygons

@@ -8,8 +8,11 @@
 // and the polygon stays a convex polygon. Its probability is a sum over edges
 // of Owen's T function (polar decomposition around the mean); its first
 // moments are, by Green's theorem, line integrals of the normal pdf along the
-// edges, which are closed forms in erf. Both are exact up to floating point
-// (relative error around 1e-12 where the mass is not vanishingly small).
+// edges. Both are integrated along the edges by Gauss–Legendre rules chosen
+// for a relative tolerance; cells much smaller than sigma are integrated
+// directly over a triangle fan. Mass and first moments (or centroid,
+// relative to the cell's size) are within ~1e-10 of the exact values, tiny
+// far masses included (down to ~1e-300), and typically within 1e-12.
 
 #include "swarmpaint/coverage/density.hpp"
 #include "swarmpaint/coverage/polygon.hpp"
@@ -44,6 +47,8 @@ double normalCdf(double x);
 CellMoments integrate(const Polygon& cell, const Gaussian& g);
 
 // Moments of a sum of Gaussians over a convex counter-clockwise polygon.
+// Gaussians whose mass on the cell is provably below 1e-12 of the rest are
+// skipped.
 CellMoments integrate(const Polygon& cell, const PigmentDensity& density);
 
 }  // namespace swarmpaint::coverage
