@@ -21,7 +21,7 @@ std::vector<ChordSegment> decode(const ChordModel& model, std::span<const Chroma
     return decodeChordsOnline(model, frames, lag);
 }
 
-// Joins neighbouring segments with the same chord (after N between them is dropped: no).
+// Turns decoded chords into segments with their local key and harmonic function.
 void attachKeysAndFunctions(Analysis& a, const std::vector<ChordSegment>& chords) {
     for (const auto& c : chords) {
         AnalysedSegment s;
@@ -36,9 +36,9 @@ void attachKeysAndFunctions(Analysis& a, const std::vector<ChordSegment>& chords
     }
 }
 
-double medianChordSeconds(const std::vector<ChordSegment>& chords) {
+double medianChordSeconds(const std::vector<AnalysedSegment>& segments) {
     std::vector<double> d;
-    for (const auto& c : chords) {
+    for (const auto& c : segments) {
         if (!c.chord.isNoChord()) d.push_back(c.end - c.start);
     }
     if (d.empty()) return 0.0;
@@ -109,9 +109,7 @@ Analysis analyseAudio(std::span<const float> samples, const AnalysisOptions& opt
     Analysis a = analyseFrames(frames, duration, options);
     a.beats = beats.beats();
     const TempoEstimate tempo = estimateTempoFromBeats(a.beats, duration);
-    std::vector<ChordSegment> asChords;
-    for (const auto& s : a.segments) asChords.push_back({s.start, s.end, s.chord, s.confidence});
-    a.tempoBpm = chooseBeatLevel(tempo.bpm, medianChordSeconds(asChords));
+    a.tempoBpm = chooseBeatLevel(tempo.bpm, medianChordSeconds(a.segments));
     const double scale = tempo.bpm > 0.0 ? a.tempoBpm / tempo.bpm : 1.0;
     for (const auto& [t, bpm] : tempo.curve) a.tempoCurve.emplace_back(t, bpm * scale);
     if (progress) progress(1.0);
