@@ -58,10 +58,17 @@ void Simulation::setTrailWidth(double paperUnits) {
     if (paperUnits >= 0.0) m_scenario.trailWidth = paperUnits;
 }
 
+void Simulation::setDensities(const coverage::DensityField& field) {
+    // Element-wise copy keeps the vectors' storage once warm (no allocation
+    // per step when the number of Gaussians stays the same).
+    for (std::size_t p = 0; p < field.size(); ++p) m_field[p].terms.assign(field[p].terms.begin(), field[p].terms.end());
+    m_external = true;
+}
+
 void Simulation::step() {
     const auto t0 = Clock::now();
     const double t = time();
-    m_scenario.densitiesAt(t, m_field);
+    if (!m_external) m_scenario.densitiesAt(t, m_field);
     m_before = m_world->poses();
     for (std::size_t i = 0; i < m_before.size(); ++i) m_positions[i] = m_before[i].position;
     m_controller.compute(m_positions, m_field, m_scenario.canvas, m_coverage);

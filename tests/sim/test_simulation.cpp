@@ -134,6 +134,29 @@ TEST(Simulation, LiveParameterChangesTakeEffect) {
     EXPECT_DOUBLE_EQ(sim.scenario().L, 5.0);
 }
 
+TEST(Simulation, ExternalDensitiesReplaceTheKeyframes) {
+    // Handing the scenario's own field over each step gives the same run;
+    // a different field gives a different one and the keyframes stay unread.
+    const Scenario s = shortScenario();
+    Simulation a(s), b(s), c(s);
+    for (int k = 0; k < 100; ++k) {
+        b.setDensities(s.densitiesAt(b.time()));
+        coverage::DensityField moved = s.densitiesAt(c.time());
+        for (auto& pigment : moved)
+            for (auto& g : pigment.terms) g.mean += Vec2(2.0, -1.0);
+        c.setDensities(moved);
+        a.step();
+        b.step();
+        c.step();
+    }
+    EXPECT_TRUE(b.externalDensities());
+    EXPECT_FALSE(a.externalDensities());
+    EXPECT_EQ(a.stateDigest(), b.stateDigest());
+    EXPECT_NE(a.stateDigest(), c.stateDigest());
+    const double handedAt = c.time() - s.dt;   // the field of the last step
+    EXPECT_DOUBLE_EQ(c.densities()[0].terms.at(0).mean.x(), s.densitiesAt(handedAt)[0].terms.at(0).mean.x() + 2.0);
+}
+
 TEST(Trace, HasOneRowPerRobotPerStepWithTheDocumentedColumns) {
     const auto dir = swarmpaint::testing::scratchDir("trace");
     const std::string path = (dir / "trace.csv").string();

@@ -58,6 +58,11 @@ public:
     // Live parameters (the GUI's sliders): take effect from the next step.
     void setL(double metres);
     void setTrailWidth(double paperUnits);
+    // Replaces the scenario's keyframed densities from the next step on: the
+    // music painter (or the GUI) computes the field itself and hands it over
+    // before each step. Once called, the keyframes are no longer read.
+    void setDensities(const coverage::DensityField& field);
+    bool externalDensities() const { return m_external; }
 
     // FNV-1a over poses (bit patterns) and the canvas buffer: equal digests,
     // equal runs.
@@ -75,6 +80,7 @@ private:
     std::vector<robots::UnicycleCommand> m_commands;
     StepProfile m_profile;
     long long m_step = 0;
+    bool m_external = false;
 };
 
 // PNG text chunks describing a run (scenario, setup, L, w, dt, seed, time).
