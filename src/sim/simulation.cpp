@@ -65,6 +65,8 @@ void Simulation::setDensities(const coverage::DensityField& field) {
     m_external = true;
 }
 
+void Simulation::clearCanvas() { m_canvas->clear(); }
+
 void Simulation::step() {
     const auto t0 = Clock::now();
     const double t = time();

@@ -63,6 +63,8 @@ public:
     // before each step. Once called, the keyframes are no longer read.
     void setDensities(const coverage::DensityField& field);
     bool externalDensities() const { return m_external; }
+    // Back to blank paper (or black in light mode); the robots keep going.
+    void clearCanvas();
 
     // FNV-1a over poses (bit patterns) and the canvas buffer: equal digests,
     // equal runs.
