@@ -43,10 +43,48 @@ target_compile_definitions(swarmpaint_sim PRIVATE
     SWARMPAINT_SOURCE_ASSET_DIR="${SWARMPAINT_SOURCE_ASSET_DIR}"
     SWARMPAINT_INSTALL_ASSET_DIR="${SWARMPAINT_INSTALL_ASSET_DIR}")
 
+# render: the GL side of the window. Only render and app include GL, GLFW or
+# ImGui. The ImGui GLFW and OpenGL3 backends are compiled from the sources
+# Debian ships with libimgui-dev (not copied into the tree); the OpenGL3 one
+# calls GL through our own table (render/gl_api.hpp) so that the same program
+# draws into a GLFW window and into an OSMesa buffer.
+find_package(glfw3 3.3 REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_get_variable(SWARMPAINT_IMGUI_INCLUDEDIR imgui includedir)
+find_path(SWARMPAINT_IMGUI_BACKEND_DIR imgui_impl_opengl3.cpp
+    PATHS /usr/share/doc/libimgui-dev/examples/backends /usr/share/doc/imgui/examples/backends
+    NO_DEFAULT_PATH)
+if(NOT SWARMPAINT_IMGUI_BACKEND_DIR OR NOT EXISTS "${SWARMPAINT_IMGUI_BACKEND_DIR}/imgui_impl_glfw.cpp")
+    message(FATAL_ERROR "The ImGui backend sources (imgui_impl_opengl3.cpp, imgui_impl_glfw.cpp) were not found; "
+        "they come with Debian's libimgui-dev under /usr/share/doc/libimgui-dev/examples/backends "
+        "(scripts/install-deps.sh), or set SWARMPAINT_IMGUI_BACKEND_DIR to their folder.")
+endif()
+add_library(swarmpaint_imgui_backends OBJECT
+    ${SWARMPAINT_IMGUI_BACKEND_DIR}/imgui_impl_opengl3.cpp ${SWARMPAINT_IMGUI_BACKEND_DIR}/imgui_impl_glfw.cpp)
+target_include_directories(swarmpaint_imgui_backends PRIVATE ${SWARMPAINT_IMGUI_INCLUDEDIR}/backends)
+target_compile_definitions(swarmpaint_imgui_backends PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
+# Third-party code, compiled as it is: its warnings are not ours to fix.
+target_compile_options(swarmpaint_imgui_backends PRIVATE -w)
+set_source_files_properties(${SWARMPAINT_IMGUI_BACKEND_DIR}/imgui_impl_opengl3.cpp PROPERTIES
+    COMPILE_OPTIONS "-include;${CMAKE_CURRENT_SOURCE_DIR}/render/gl_api.hpp")
+target_link_libraries(swarmpaint_imgui_backends PRIVATE PkgConfig::IMGUI glfw)
+set_target_properties(swarmpaint_imgui_backends PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+swarmpaint_add_module(render
+    SOURCES render/gl_loader.cpp render/offscreen_context.cpp render/canvas_texture.cpp render/overlays.cpp
+            render/imgui_renderer.cpp
+    PUBLIC_DEPS swarmpaint::sim PkgConfig::IMGUI
+    PRIVATE_DEPS swarmpaint_imgui_backends PkgConfig::OSMESA glfw)
+target_include_directories(swarmpaint_render PUBLIC ${SWARMPAINT_IMGUI_INCLUDEDIR}/backends)
+
 swarmpaint_add_module(app
     SOURCES app/cli.cpp app/commands.cpp app/analyze_command.cpp app/progress.cpp
-    PUBLIC_DEPS swarmpaint::sim swarmpaint::music
-    PRIVATE_DEPS nlohmann_json::nlohmann_json)
+            app/gui_session.cpp app/gui_app.cpp app/headless_ui.cpp app/gui_settings.cpp app/gui_commands.cpp
+            app/panel_canvas.cpp app/panel_painting.cpp app/panel_swarm.cpp app/panel_overlays.cpp
+            app/panel_music.cpp app/panel_status.cpp
+    PUBLIC_DEPS swarmpaint::sim swarmpaint::music swarmpaint::render
+    PRIVATE_DEPS nlohmann_json::nlohmann_json glfw)
 
 add_executable(swarmpaint main.cpp)
 target_link_libraries(swarmpaint PRIVATE swarmpaint::app swarmpaint::options)

@@ -11,6 +11,8 @@
 #include <exception>
 #include <functional>
 #include <map>
+#include <optional>
+#include <tuple>
 
 namespace swarmpaint::app {
 namespace {
@@ -21,6 +23,8 @@ Usage:
   swarmpaint simulate SCENARIO.json [options]   paint a scenario headless into a PNG
   swarmpaint analyze FILE [options]             chords, key, functions and tempo of audio or MIDI
   swarmpaint setups                             list the paper's 13 robot setups (Table I)
+  swarmpaint gui [SCENARIO.json] [options]      the artist's window: paint live, click to move the colours
+  swarmpaint screenshot [SCENARIO.json] --out ui.png   the window drawn off-screen (no display needed)
   swarmpaint help [COMMAND]                     this text, or a command's options
   swarmpaint --version
 
@@ -61,6 +65,32 @@ Options:
   --lag SECONDS    the online decoder's delay (default 0.5)
   --quiet          no progress bar
 Without --lab or --json the segments are printed.
+)";
+
+const char* const kGuiUsage = R"(Usage: swarmpaint gui [SCENARIO.json] [options]
+
+Opens the artist's window on a scenario (default: the bundled demo). Click or
+drag on the canvas to move the colour densities; L and w act at once.
+Needs a display (under no display, use 'swarmpaint screenshot').
+
+Options:
+  --setup N|FILE      robots, L and w from the paper's setup N (1-13) or a setup file
+  --config FILE       settings file (default: $XDG_CONFIG_HOME/swarmpaint/settings.json,
+                      else ~/.config/swarmpaint/settings.json; the layout goes beside it)
+  --bench-frames N    draw N frames as fast as possible, print frames per second, quit
+)";
+
+const char* const kScreenshotUsage = R"(Usage: swarmpaint screenshot [SCENARIO.json] --out ui.png [options]
+
+Draws the whole window (canvas and panels) off-screen with OSMesa after a
+number of simulated seconds; no display and no GPU needed.
+
+Options:
+  --out FILE          the PNG (required)
+  --setup N|FILE      robots, L and w from the paper's setup N (1-13) or a setup file
+  --seconds S         simulated seconds before the picture (default 10)
+  --size WxH          window size in pixels (default 1280x800; 200-8192 a side)
+  --bench-frames N    then draw N running frames and print frames per second
 )";
 
 [[noreturn]] void usageError(const std::string& message) { throw InputError("", "", message); }
@@ -213,6 +243,79 @@ int analyzeCommand(const std::vector<std::string>& args) {
     return runAnalyze(o);
 }
 
+// "1280x800" -> width, height (200..8192 each).
+std::pair<int, int> parseSize(const std::string& option, const std::string& text) {
+    const auto x = text.find('x');
+    if (x == std::string::npos) usageError(option + ": expected WIDTHxHEIGHT, got '" + text + "'");
+    const auto w = parseInteger(option + " width", text.substr(0, x), 200, 8192);
+    const auto h = parseInteger(option + " height", text.substr(x + 1), 200, 8192);
+    return {static_cast<int>(w), static_cast<int>(h)};
+}
+
+std::optional<std::string> optionalSingle(const std::vector<std::string>& positional, const std::string& command) {
+    if (positional.empty()) return std::nullopt;
+    return ArgWalker::single(positional, command, "SCENARIO.json");
+}
+
+int guiCommand(const std::vector<std::string>& args) {
+    GuiOptions o;
+    std::vector<std::string> positional;
+    ArgWalker w(args, "gui");
+    while (w.next()) {
+        const std::string& arg = w.arg();
+        if (arg == "--help" || arg == "-h") {
+            std::fputs(kGuiUsage, stdout);
+            return kExitOk;
+        } else if (arg == "--setup") {
+            o.setup = w.value();
+        } else if (arg == "--config") {
+            o.config = w.value();
+        } else if (arg == "--bench-frames") {
+            o.benchFrames = static_cast<int>(parseInteger(arg, w.value(), 1, 1000000));
+        } else if (w.isOption()) {
+            w.unknown();
+        } else {
+            positional.push_back(arg);
+        }
+    }
+    o.scenarioPath = optionalSingle(positional, "gui");
+    return runGui(o);
+}
+
+int screenshotCommand(const std::vector<std::string>& args) {
+    ScreenshotOptions o;
+    std::vector<std::string> positional;
+    ArgWalker w(args, "screenshot");
+    bool haveOut = false;
+    while (w.next()) {
+        const std::string& arg = w.arg();
+        if (arg == "--help" || arg == "-h") {
+            std::fputs(kScreenshotUsage, stdout);
+            return kExitOk;
+        } else if (arg == "--out" || arg == "-o") {
+            o.out = w.value();
+            haveOut = true;
+        } else if (arg == "--setup") {
+            o.setup = w.value();
+        } else if (arg == "--seconds") {
+            const double s = parseDouble(arg, w.value());
+            if (s < 0.0 || s > 86400.0) usageError("--seconds: must be between 0 and 86400");
+            o.seconds = s;
+        } else if (arg == "--size") {
+            std::tie(o.width, o.height) = parseSize(arg, w.value());
+        } else if (arg == "--bench-frames") {
+            o.benchFrames = static_cast<int>(parseInteger(arg, w.value(), 1, 1000000));
+        } else if (w.isOption()) {
+            w.unknown();
+        } else {
+            positional.push_back(arg);
+        }
+    }
+    if (!haveOut || o.out.empty()) usageError("screenshot: --out FILE is required (see 'swarmpaint help screenshot')");
+    o.scenarioPath = optionalSingle(positional, "screenshot");
+    return runScreenshot(o);
+}
+
 int dispatch(const std::vector<std::string>& args) {
     if (args.empty()) {
         std::fputs(kUsage, stderr);
@@ -232,12 +335,16 @@ int dispatch(const std::vector<std::string>& args) {
         if (rest.empty()) std::fputs(kUsage, stdout);
         else if (rest[0] == "simulate") std::fputs(kSimulateUsage, stdout);
         else if (rest[0] == "analyze") std::fputs(kAnalyzeUsage, stdout);
+        else if (rest[0] == "gui") std::fputs(kGuiUsage, stdout);
+        else if (rest[0] == "screenshot") std::fputs(kScreenshotUsage, stdout);
         else if (rest[0] == "setups") std::puts("Usage: swarmpaint setups\n\nLists the paper's Table I setups.");
         else usageError("help: no command '" + rest[0] + "'");
         return kExitOk;
     }
     if (cmd == "simulate") return simulateCommand(rest);
     if (cmd == "analyze" || cmd == "analyse") return analyzeCommand(rest);
+    if (cmd == "gui") return guiCommand(rest);
+    if (cmd == "screenshot") return screenshotCommand(rest);
     if (cmd == "setups") {
         if (!rest.empty() && (rest[0] == "--help" || rest[0] == "-h")) {
             std::puts("Usage: swarmpaint setups\n\nLists the paper's Table I setups.");

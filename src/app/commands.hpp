@@ -41,3 +41,28 @@ struct AnalyzeOptions {
 int runAnalyze(const AnalyzeOptions& options);
 
 }  // namespace swarmpaint::app
+
+namespace swarmpaint::app {
+
+// swarmpaint gui / screenshot (gui_commands.cpp).
+struct GuiOptions {
+    std::optional<std::string> scenarioPath;   // default: the bundled demo
+    std::optional<std::string> setup;          // number or file
+    std::optional<std::string> config;         // settings file instead of the XDG one
+    std::optional<int> benchFrames;            // draw this many frames, print the rate, quit
+};
+
+struct ScreenshotOptions {
+    std::optional<std::string> scenarioPath;
+    std::optional<std::string> setup;
+    double seconds = 10.0;                     // simulated before the picture
+    int width = 1280;                          // window pixels
+    int height = 800;
+    std::string out;
+    std::optional<int> benchFrames;            // then draw this many running frames and print the rate
+};
+
+int runGui(const GuiOptions& options);
+int runScreenshot(const ScreenshotOptions& options);
+
+}  // namespace swarmpaint::app

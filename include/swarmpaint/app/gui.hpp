@@ -1,0 +1,233 @@
+#pragma once
+// The artist's window, in parts that run without a display:
+//   UiState     what the panels show and edit (plain data, one struct per panel)
+//   Command     what a panel asks of the simulation (applied between frames)
+//   GuiSession  the simulation behind the window: the fixed-step accumulator,
+//               the commands, the held density centre (no ImGui, no GL)
+//   HeadlessUi  the whole window drawn with injected input, into an OSMesa
+//               buffer (screenshots, golden tests) or into nothing (panel tests)
+// The GLFW window (runGui) and `swarmpaint screenshot` are thin loops over
+// these. ImGui is not thread-safe: everything here runs on the UI thread.
+
+#include "swarmpaint/render/overlays.hpp"
+#include "swarmpaint/sim/scenario.hpp"
+#include "swarmpaint/sim/simulation.hpp"
+
+#include <imgui.h>
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace swarmpaint::app {
+
+// How long a click on the canvas holds the density centre.
+enum class HoldMode {
+    UntilReleased,    // the densities follow the scenario again when the button goes up
+    UntilNextChord,   // held after release, until the next chord change (GuiSession::onChordChange)
+                      // or "Let go"; without music, until "Let go"
+};
+
+// [Painting panel] live parameters.
+struct PaintingState {
+    double L = 1.0;                 // metres, the unicycle look-ahead (turn rate scale 1/L)
+    double trailWidth = 15.0;       // paper units (1/300 of the canvas width)
+    canvas::Mode mode = canvas::Mode::Paint;
+    bool paused = false;
+    double speed = 1.0;             // simulated seconds per wall-clock second
+    std::string savePath = "painting.png";
+};
+
+// [Swarm panel] the robots being edited; applied with Command::ApplySwarm.
+struct SwarmState {
+    int setup = 0;                            // 1..13 when the swarm is a preset unchanged, else 0
+    std::vector<PigmentSet> equipment;        // one per robot, never empty sets
+};
+
+// [Overlays panel] what is drawn over the painting and how clicks hold.
+struct ViewState {
+    render::OverlayOptions overlays;
+    HoldMode hold = HoldMode::UntilReleased;
+};
+
+// [Music panels] HOOK for the mapping module (issue 4): the analysis thread
+// publishes a MusicState ("latest wins"); the UI copies it here once per
+// frame and panel_music.cpp draws it. Empty until music is wired in.
+struct EmotionSwatch {
+    std::string name;               // Plutchik emotion
+    double weight = 0.0;            // 0..1
+    Cmy colour{};                   // its pigment mix
+};
+struct MusicUiState {
+    bool available = false;         // false: the panel says music is not connected yet
+    std::string chord;              // Harte label, "C:maj"
+    std::string key;                // "A:min"
+    std::string function;           // "tonic", "dominant", ...
+    double tempoBpm = 0.0;
+    double positionSeconds = 0.0;
+    double durationSeconds = 0.0;
+    std::vector<EmotionSwatch> emotions;
+    struct Segment { double start = 0.0, end = 0.0; std::string chord; };
+    std::vector<Segment> timeline;  // the piece's chords, for the timeline and the chord wheel
+};
+
+struct UiState {
+    PaintingState painting;
+    SwarmState swarm;
+    ViewState view;
+    MusicUiState music;
+    std::string message;            // the last notice (saved file, error), shown in the status panel
+};
+
+// A request from a panel, applied by GuiSession::apply between frames.
+struct Command {
+    enum class Kind {
+        SetL,           // value: metres
+        SetTrailWidth,  // value: paper units
+        SetMode,        // mode; restarts the painting (the canvas's mode is fixed at creation)
+        SetPaused,      // flag
+        SetSpeed,       // value
+        StepOnce,       // one fixed step while paused
+        Clear,          // back to blank paper (or black)
+        Save,           // text: PNG path
+        ApplySetup,     // number: 1..13; restarts with the preset's robots, L and w
+        ApplySwarm,     // equipment; restarts with these robots
+        PressCentre,    // point (metres): hold the density centre here
+        MoveCentre,     // point (metres)
+        ReleaseCentre,  // the mouse button went up
+        LetGoCentre,    // the densities follow the scenario again
+    };
+    Kind kind = Kind::SetPaused;
+    double value = 0.0;
+    int number = 0;
+    bool flag = false;
+    canvas::Mode mode = canvas::Mode::Paint;
+    Vec2 point = Vec2::Zero();
+    std::string text{};
+    std::vector<PigmentSet> equipment{};
+};
+
+// The mass centre of all pigments' Gaussians (weights K), metres; nothing
+// when the field has no mass.
+std::optional<Vec2> densityMassCentre(const coverage::DensityField& field);
+// The field moved rigidly so its mass centre sits at `centre`.
+coverage::DensityField centredAt(const coverage::DensityField& field, const Vec2& centre);
+
+class GuiSession {
+public:
+    // `scenario` as loaded (its setup already applied); throws InputError if invalid.
+    explicit GuiSession(sim::Scenario scenario);
+
+    const sim::Simulation& sim() const { return *m_sim; }
+    const sim::Scenario& scenario() const { return m_scenario; }
+    HoldMode holdMode() const { return m_hold; }
+    void setHoldMode(HoldMode mode) { m_hold = mode; }
+
+    // Applies one command; returns a notice for the status line (may be empty).
+    // Never throws for bad user input (an unwritable path gives a notice).
+    std::string apply(const Command& command);
+
+    // The fixed-step accumulator: adds wallSeconds * speed of simulated time
+    // and steps while a whole step fits, at most maxStepsPerAdvance steps
+    // (the rest is dropped, so a slow frame slows the painting instead of
+    // freezing the window). Returns the steps taken. Paused: no steps.
+    int advance(double wallSeconds);
+    // Steps until sim().time() >= seconds (screenshots).
+    void runUntil(double seconds);
+    bool paused() const { return m_paused; }
+    double speed() const { return m_speed; }
+
+    // The held density centre (metres), if any.
+    std::optional<Vec2> heldCentre() const { return m_centre; }
+    // HOOK for the music: a chord change lets go of a centre held UntilNextChord.
+    void onChordChange();
+
+    // Canvas pixels painted since the last call, per robot and step batch;
+    // `full` is set when the whole canvas must be re-read (new or cleared).
+    std::vector<canvas::PixelRect> takeDirty(bool& full);
+
+    // Steps taken per advance() at most (0.25 s of simulated time at dt = 0.01).
+    int maxStepsPerAdvance() const { return m_maxSteps; }
+    // Counts restarts (new swarm, setup or mode): the UI re-reads the swarm when it changes.
+    int generation() const { return m_generation; }
+
+private:
+    void rebuild();
+    void stepOnce();
+
+    sim::Scenario m_base;           // as loaded; presets start from it
+    sim::Scenario m_scenario;       // what the simulation was built from
+    std::unique_ptr<sim::Simulation> m_sim;
+    double m_accumulator = 0.0;     // simulated seconds not yet stepped
+    double m_speed = 1.0;
+    bool m_paused = false;
+    int m_maxSteps = 25;
+    std::optional<Vec2> m_centre;
+    bool m_pressed = false;
+    HoldMode m_hold = HoldMode::UntilReleased;
+    coverage::DensityField m_field;  // scratch, reused per step
+    std::vector<canvas::PixelRect> m_dirty;
+    bool m_fullDirty = true;
+    int m_generation = 0;
+};
+
+// Panel logic without ImGui (panel_swarm.cpp), tested with no GPU.
+// Resizes the edited swarm to n robots (1..kMaxRobots); new robots carry all three pigments.
+inline constexpr int kMaxRobots = 40;
+void resizeSwarm(SwarmState& swarm, int n);
+// Toggles pigment j of robot i; refuses (returns false) to leave a robot with none.
+bool togglePigment(SwarmState& swarm, std::size_t robot, int pigment);
+// The swarm as a simulation runs it, for the panel's "pending changes" test.
+SwarmState swarmOf(const sim::Simulation& sim);
+
+// Screen rectangles of named widgets from the last frame ("L", "w",
+// "canvas", "pause", ...): where scripted tests click, through HeadlessUi.
+struct WidgetRect {
+    ImVec2 min{0, 0}, max{0, 0};
+    ImVec2 centre() const { return {(min.x + max.x) * 0.5f, (min.y + max.y) * 0.5f}; }
+};
+using WidgetRects = std::map<std::string, WidgetRect>;
+
+struct FrameStats {
+    double fps = 0.0;               // 0: not measured (screenshots show no figure, for stable goldens)
+    double frameMs = 0.0;
+};
+
+// The input of one frame, injected instead of read from a window.
+struct InjectedInput {
+    ImVec2 mouse{-1.0f, -1.0f};     // pixels from the top-left; negative: outside the window
+    bool leftDown = false;
+    float wheel = 0.0f;
+};
+
+class GuiApp;
+
+class HeadlessUi {
+public:
+    // A width x height window around `scenario`. gpu: draw with OSMesa (GL
+    // 3.3 core) so screenshot() works; without it, panels run with no GL at
+    // all. Settings are not read (deterministic); layout is the default.
+    HeadlessUi(sim::Scenario scenario, int width, int height, bool gpu);
+    ~HeadlessUi();
+    HeadlessUi(const HeadlessUi&) = delete;
+    HeadlessUi& operator=(const HeadlessUi&) = delete;
+
+    // One frame: the input, then wallSeconds of simulated time through the
+    // accumulator, the panels, their commands, the drawing. ImGui sees a
+    // fixed 1/60 s frame time.
+    void frame(double wallSeconds, const InjectedInput& input = {}, const FrameStats& stats = {});
+    // The last frame as sRGB (gpu only; throws std::logic_error without).
+    canvas::Image8 screenshot() const;
+
+    GuiSession& session();
+    UiState& state();
+    const WidgetRects& widgets() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+}  // namespace swarmpaint::app

@@ -1,0 +1,66 @@
+#pragma once
+// The painting as a GL texture, updated from the CPU canvas: only the pixel
+// rectangles that changed are converted to sRGB and uploaded (the robots'
+// strokes since the last frame), so a frame costs a few thousand pixels, not
+// the whole canvas.
+
+#include "swarmpaint/canvas/canvas.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace swarmpaint::render {
+
+// The display conversion of the canvas into an RGBA8 staging image (no GL):
+// linear RGB -> sRGB through a 4096-entry table (within one byte of
+// canvas::linearToSrgb8; PNG files use the exact curve). Exposed for tests.
+class CanvasConverter {
+public:
+    // Sizes the staging image for `canvas`.
+    void reset(const canvas::Canvas& canvas);
+    // Converts the part of `rect` inside the canvas; returns the pixels converted.
+    std::size_t convert(const canvas::Canvas& canvas, canvas::PixelRect rect);
+    int width() const { return m_width; }
+    int height() const { return m_height; }
+    // RGBA8, row 0 at the top, width() * height() * 4 bytes.
+    const std::vector<std::uint8_t>& rgba() const { return m_rgba; }
+    // The rectangle clipped to the canvas.
+    canvas::PixelRect clip(canvas::PixelRect rect) const;
+
+private:
+    int m_width = 0;
+    int m_height = 0;
+    std::vector<std::uint8_t> m_rgba;
+};
+
+class CanvasTexture {
+public:
+    CanvasTexture() = default;
+    ~CanvasTexture();
+    CanvasTexture(const CanvasTexture&) = delete;
+    CanvasTexture& operator=(const CanvasTexture&) = delete;
+
+    // (Re)creates the texture at the canvas's size and uploads all of it.
+    void uploadAll(const canvas::Canvas& canvas);
+    // Converts and uploads the given rectangles (clipped to the canvas) with
+    // one glTexSubImage2D each; falls back to uploadAll before the first upload.
+    void uploadRects(const canvas::Canvas& canvas, std::span<const canvas::PixelRect> rects);
+
+    // The GL texture name (0 before the first upload), for ImGui::Image.
+    unsigned id() const { return m_texture; }
+    int width() const { return m_converter.width(); }
+    int height() const { return m_converter.height(); }
+    // Pixels converted and uploaded by the last call (for tests and the status panel).
+    std::size_t lastUploadPixels() const { return m_lastUpload; }
+
+private:
+    void upload(const canvas::PixelRect& rect);
+
+    CanvasConverter m_converter;
+    unsigned m_texture = 0;
+    std::size_t m_lastUpload = 0;
+};
+
+}  // namespace swarmpaint::render

@@ -1,0 +1,86 @@
+#include "gui_app.hpp"
+
+namespace swarmpaint::app {
+
+GuiApp::GuiApp(sim::Scenario scenario, bool gpu) : m_session(std::move(scenario)), m_gpu(gpu) {
+    if (m_gpu) {
+        m_canvasTexture = std::make_unique<render::CanvasTexture>();
+        m_heatmapTexture = std::make_unique<render::RgbaTexture>();
+    }
+    m_state.painting.mode = m_session.scenario().mode;
+    syncFromSession();
+}
+
+void GuiApp::syncFromSession() {
+    const sim::Simulation& sim = m_session.sim();
+    // The sliders show what the simulation runs (a preset brings its own L and w).
+    m_state.painting.L = sim.scenario().L;
+    m_state.painting.trailWidth = sim.scenario().trailWidth;
+    m_state.painting.mode = sim.scenario().mode;
+    m_state.painting.paused = m_session.paused();
+    m_state.painting.speed = m_session.speed();
+    if (m_generation != m_session.generation()) {
+        // A new swarm: the grid shows it; pending edits of the old one are gone.
+        m_state.swarm = swarmOf(sim);
+        m_generation = m_session.generation();
+        m_heatmapStep = -1;
+    }
+    m_session.setHoldMode(m_state.view.hold);
+}
+
+void GuiApp::updateTextures() {
+    bool full = false;
+    const auto rects = m_session.takeDirty(full);
+    if (!m_gpu) return;
+    const auto& canvas = m_session.sim().canvas();
+    if (full) {
+        m_canvasTexture->uploadAll(canvas);
+    } else if (!rects.empty()) {
+        m_canvasTexture->uploadRects(canvas, rects);
+    }
+    // The heat map: 96 x 96 samples, recomputed when the simulation moved.
+    if (m_state.view.overlays.heatmap && m_heatmapStep != m_session.sim().stepIndex()) {
+        constexpr int kHeatmapSize = 96;
+        m_heatmapTexture->upload(kHeatmapSize, kHeatmapSize,
+                                 render::heatmapImage(m_session.sim().densities(), m_session.sim().scenario().canvas, kHeatmapSize));
+        m_heatmapStep = m_session.sim().stepIndex();
+    }
+}
+
+void GuiApp::frame(double wallSeconds, const FrameStats& stats) {
+    m_session.advance(wallSeconds);
+    syncFromSession();
+    updateTextures();
+
+    const PanelLayout layout = defaultLayout(ImGui::GetIO().DisplaySize);
+    m_commands.clear();
+    PanelContext ctx{m_state, m_session, m_commands, m_widgets, stats};
+    CanvasImages images;
+    if (m_gpu) {
+        images.canvas = m_canvasTexture->id();
+        images.heatmap = m_heatmapStep >= 0 ? m_heatmapTexture->id() : 0;
+    }
+    drawCanvasPanel(ctx, layout, images);
+
+    ImGui::SetNextWindowPos(layout.controlsPos, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(layout.controlsSize, ImGuiCond_FirstUseEver);
+    if (ImGui::Begin("Controls", nullptr, ImGuiWindowFlags_NoCollapse)) {
+        ImGui::PushItemWidth(-90.0f);
+        drawPaintingPanel(ctx);
+        drawSwarmPanel(ctx);
+        drawOverlaysPanel(ctx);
+        drawMusicPanel(ctx);   // HOOK: the music panels
+        ImGui::PopItemWidth();
+    }
+    ImGui::End();
+    drawStatusPanel(ctx, layout);
+
+    // The hold mode may have changed in the panel: set it before the release is applied.
+    m_session.setHoldMode(m_state.view.hold);
+    for (const Command& c : m_commands) {
+        std::string notice = m_session.apply(c);
+        if (!notice.empty()) m_state.message = std::move(notice);
+    }
+}
+
+}  // namespace swarmpaint::app

@@ -1,0 +1,46 @@
+#pragma once
+// One frame of the window, the same for the GLFW window, the OSMesa
+// screenshot and the GPU-free panel tests (the caller owns the ImGui context,
+// the platform input and the GL context):
+//   1. the fixed-step accumulator advances the simulation by the frame's time
+//   2. UiState catches up with the simulation (live L, w, a new swarm)
+//   3. the canvas texture gets the pixels painted since the last frame
+//   4. the panels draw and queue commands
+//   5. the commands are applied (they act from the next step on)
+
+#include "panels.hpp"
+#include "swarmpaint/app/gui.hpp"
+#include "swarmpaint/render/canvas_texture.hpp"
+
+#include <memory>
+
+namespace swarmpaint::app {
+
+class GuiApp {
+public:
+    // gpu: a GL context is current and the GL table loaded (textures are made).
+    GuiApp(sim::Scenario scenario, bool gpu);
+
+    // Between ImGui::NewFrame and ImGui::Render.
+    void frame(double wallSeconds, const FrameStats& stats);
+
+    GuiSession& session() { return m_session; }
+    UiState& state() { return m_state; }
+    const WidgetRects& widgets() const { return m_widgets; }
+
+private:
+    void syncFromSession();
+    void updateTextures();
+
+    GuiSession m_session;
+    UiState m_state;
+    bool m_gpu = false;
+    int m_generation = -1;
+    std::unique_ptr<render::CanvasTexture> m_canvasTexture;
+    std::unique_ptr<render::RgbaTexture> m_heatmapTexture;
+    long long m_heatmapStep = -1;
+    WidgetRects m_widgets;
+    std::vector<Command> m_commands;
+};
+
+}  // namespace swarmpaint::app

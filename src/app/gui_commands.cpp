@@ -1,0 +1,199 @@
+// `swarmpaint gui` (the GLFW window, following ImGui's example_glfw_opengl3
+// loop: set up -> {poll, new frames, panels, render, swap} -> shut down in
+// reverse) and `swarmpaint screenshot` (the same window drawn off-screen).
+#include "commands.hpp"
+
+#include "gui_app.hpp"
+#include "gui_settings.hpp"
+#include "swarmpaint/app/gui.hpp"
+#include "swarmpaint/core/error.hpp"
+#include "swarmpaint/render/gl_loader.hpp"
+#include "swarmpaint/render/imgui_renderer.hpp"
+#include "swarmpaint/sim/assets.hpp"
+
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+namespace swarmpaint::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+sim::Scenario loadGuiScenario(const std::optional<std::string>& path, const std::optional<std::string>& setup) {
+    sim::Scenario s = sim::loadScenario(path ? *path : sim::assetPath("scenarios/demo.json").string());
+    if (setup) sim::applySetup(s, sim::loadSetupArgument(*setup));
+    sim::validate(s);
+    return s;
+}
+
+const char* const kNoDisplay =
+    "gui: no display (DISPLAY and WAYLAND_DISPLAY are not set); run it under 'xvfb-run -s \"-screen 0 1400x900x24\"', "
+    "or use 'swarmpaint screenshot [SCENARIO] --out ui.png' for a picture of the window without one";
+
+void glfwError(int code, const char* text) { std::fprintf(stderr, "swarmpaint: glfw error %d: %s\n", code, text); }
+
+// Frames per second, averaged over half a second.
+class FpsMeter {
+public:
+    void tick(Clock::time_point now) {
+        ++m_frames;
+        const double span = std::chrono::duration<double>(now - m_start).count();
+        if (span >= 0.5) {
+            m_stats.fps = m_frames / span;
+            m_stats.frameMs = 1000.0 * span / m_frames;
+            m_frames = 0;
+            m_start = now;
+        }
+    }
+    const FrameStats& stats() const { return m_stats; }
+
+private:
+    Clock::time_point m_start = Clock::now();
+    int m_frames = 0;
+    FrameStats m_stats;
+};
+
+}  // namespace
+
+int runGui(const GuiOptions& o) {
+    const char* display = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    if ((display == nullptr || display[0] == '\0') && (wayland == nullptr || wayland[0] == '\0')) throw InputError(kNoDisplay);
+
+    sim::Scenario scenario = loadGuiScenario(o.scenarioPath, o.setup);
+    const auto paths = settingsPaths(o.config);
+    GuiSettings settings;
+    if (paths) {
+        std::string warning;
+        settings = loadSettings(paths->settings, o.config.has_value(), &warning);
+        if (!warning.empty()) std::fprintf(stderr, "swarmpaint: warning: %s\n", warning.c_str());
+    }
+
+    glfwSetErrorCallback(glfwError);
+    if (!glfwInit()) {
+        throw InputError(std::string("gui: could not open the display '") + (display ? display : "") +
+                         "'; run it under xvfb-run, or use 'swarmpaint screenshot [SCENARIO] --out ui.png'");
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    GLFWwindow* window = glfwCreateWindow(settings.windowWidth, settings.windowHeight, "swarmpaint", nullptr, nullptr);
+    if (window == nullptr) {
+        glfwTerminate();
+        throw InputError("gui: this display gives no OpenGL 3.3 core window; try 'swarmpaint screenshot --out ui.png'");
+    }
+    glfwMakeContextCurrent(window);
+    // Benchmarks measure drawing, not the display's refresh.
+    glfwSwapInterval(o.benchFrames ? 0 : 1);
+
+    int exitCode = 0;
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    // The layout goes to the config folder, never imgui.ini in the working directory.
+    std::string iniPath;
+    if (paths) {
+        std::error_code ec;
+        std::filesystem::create_directories(paths->layout.parent_path(), ec);
+        iniPath = paths->layout.string();
+        io.IniFilename = iniPath.c_str();
+    } else {
+        io.IniFilename = nullptr;
+    }
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    try {
+        render::loadGl(&glfwGetProcAddress);
+        render::ImGuiRenderer renderer;
+        GuiApp app(std::move(scenario), true);
+        app.state().view = settings.view;
+        app.state().painting.savePath = settings.savePath;
+        app.session().apply({.kind = Command::Kind::SetSpeed, .value = settings.speed});
+
+        FpsMeter meter;
+        auto last = Clock::now();
+        const auto benchStart = last;
+        int frames = 0;
+        while (!glfwWindowShouldClose(window)) {
+            glfwPollEvents();
+            const auto now = Clock::now();
+            // Wall time since the last frame; a stall (window dragged) counts as at most 0.25 s.
+            const double wall = std::clamp(std::chrono::duration<double>(now - last).count(), 0.0, 0.25);
+            last = now;
+            renderer.newFrame();
+            ImGui_ImplGlfw_NewFrame();
+            ImGui::NewFrame();
+            app.frame(wall, meter.stats());
+            ImGui::Render();
+            int fbWidth = 0, fbHeight = 0;
+            glfwGetFramebufferSize(window, &fbWidth, &fbHeight);
+            renderer.render(fbWidth, fbHeight);
+            glfwSwapBuffers(window);
+            meter.tick(Clock::now());
+            if (o.benchFrames && ++frames >= *o.benchFrames) {
+                const double span = std::chrono::duration<double>(Clock::now() - benchStart).count();
+                std::printf("gui: %d frames in %.2f s: %.1f frames per second (%dx%d, N = %zu)\n", frames, span, frames / span,
+                            fbWidth, fbHeight, app.session().sim().scenario().robots.size());
+                break;
+            }
+        }
+        settings.view = app.state().view;
+        settings.savePath = app.state().painting.savePath;
+        settings.speed = app.session().speed();
+        glfwGetWindowSize(window, &settings.windowWidth, &settings.windowHeight);
+    } catch (...) {
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+        glfwDestroyWindow(window);
+        glfwTerminate();
+        throw;
+    }
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();   // writes the layout to the ini file
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    if (paths && !o.benchFrames) {
+        std::string error;
+        if (!saveSettings(paths->settings, settings, &error)) std::fprintf(stderr, "swarmpaint: warning: %s\n", error.c_str());
+    }
+    return exitCode;
+}
+
+int runScreenshot(const ScreenshotOptions& o) {
+    sim::Scenario scenario = loadGuiScenario(o.scenarioPath, o.setup);
+    {
+        const auto dir = std::filesystem::absolute(o.out).parent_path();
+        std::error_code ec;
+        if (!std::filesystem::is_directory(dir, ec)) throw InputError(o.out, "", "the folder " + dir.string() + " does not exist");
+    }
+    HeadlessUi ui(std::move(scenario), o.width, o.height, true);
+    ui.session().runUntil(o.seconds);
+    // ImGui sizes new windows over their first frames; three frames settle the layout.
+    for (int i = 0; i < 3; ++i) ui.frame(0.0);
+    const canvas::Image8 image = ui.screenshot();
+    const auto& sim = ui.session().sim();
+    canvas::PngText text = sim::runMetadata(sim);
+    text.emplace_back("Software", "swarmpaint screenshot");
+    canvas::writePng(o.out, image, text);
+    std::printf("wrote %s (%dx%d window after %.2f s simulated)\n", std::filesystem::absolute(o.out).c_str(), image.width,
+                image.height, sim.time());
+
+    if (o.benchFrames) {
+        // Running frames: 1/60 s of simulated time each, as a 60 Hz display would ask.
+        const auto start = Clock::now();
+        for (int i = 0; i < *o.benchFrames; ++i) ui.frame(1.0 / 60.0);
+        const double span = std::chrono::duration<double>(Clock::now() - start).count();
+        std::printf("screenshot: %d frames in %.2f s: %.1f frames per second (%dx%d off-screen, N = %zu)\n", *o.benchFrames, span,
+                    *o.benchFrames / span, o.width, o.height, sim.scenario().robots.size());
+    }
+    return 0;
+}
+
+}  // namespace swarmpaint::app

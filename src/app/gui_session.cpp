@@ -1,0 +1,229 @@
+#include "swarmpaint/app/gui.hpp"
+
+#include "swarmpaint/canvas/image.hpp"
+#include "swarmpaint/core/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+namespace swarmpaint::app {
+
+std::optional<Vec2> densityMassCentre(const coverage::DensityField& field) {
+    Vec2 sum = Vec2::Zero();
+    double mass = 0.0;
+    for (const auto& density : field) {
+        for (const auto& g : density.terms) {
+            sum += g.weight * g.mean;
+            mass += g.weight;
+        }
+    }
+    if (!(mass > 0.0)) return std::nullopt;
+    return sum / mass;
+}
+
+coverage::DensityField centredAt(const coverage::DensityField& field, const Vec2& centre) {
+    coverage::DensityField out = field;
+    const auto now = densityMassCentre(field);
+    if (!now) return out;
+    const Vec2 shift = centre - *now;
+    for (auto& density : out) {
+        for (auto& g : density.terms) g.mean += shift;
+    }
+    return out;
+}
+
+GuiSession::GuiSession(sim::Scenario scenario) : m_base(scenario), m_scenario(std::move(scenario)) {
+    sim::validate(m_scenario);
+    rebuild();
+}
+
+void GuiSession::rebuild() {
+    m_sim = std::make_unique<sim::Simulation>(m_scenario);
+    m_accumulator = 0.0;
+    m_dirty.assign(m_scenario.robots.size(), canvas::PixelRect{});
+    m_fullDirty = true;
+    ++m_generation;
+}
+
+std::string GuiSession::apply(const Command& c) {
+    using Kind = Command::Kind;
+    // Live values the simulation holds; a restart keeps them unless a preset brings its own.
+    auto keepLive = [&](sim::Scenario& s) {
+        s.L = m_sim->scenario().L;
+        s.trailWidth = m_sim->scenario().trailWidth;
+        s.mode = m_scenario.mode;
+    };
+    switch (c.kind) {
+    case Kind::SetL:
+        if (!(c.value > 0.0) || !std::isfinite(c.value)) return "L must be > 0 metres";
+        m_sim->setL(c.value);
+        return {};
+    case Kind::SetTrailWidth:
+        if (!(c.value >= 0.0) || !std::isfinite(c.value)) return "w must be >= 0";
+        m_sim->setTrailWidth(c.value);
+        return {};
+    case Kind::SetMode: {
+        sim::Scenario s = m_scenario;
+        keepLive(s);
+        s.mode = c.mode;
+        m_scenario = s;
+        rebuild();
+        return c.mode == canvas::Mode::Light ? "light painting: a new canvas" : "paint: a new canvas";
+    }
+    case Kind::SetPaused:
+        m_paused = c.flag;
+        m_accumulator = 0.0;
+        return {};
+    case Kind::SetSpeed:
+        if (c.value > 0.0 && std::isfinite(c.value)) m_speed = std::clamp(c.value, 0.05, 20.0);
+        return {};
+    case Kind::StepOnce:
+        stepOnce();
+        return {};
+    case Kind::Clear:
+        m_sim->clearCanvas();
+        m_fullDirty = true;
+        return "canvas cleared";
+    case Kind::Save: {
+        if (c.text.empty()) return "save: type a file name first";
+        try {
+            canvas::writePng(c.text, m_sim->canvas().toImage(), sim::runMetadata(*m_sim));
+        } catch (const InputError& e) {
+            return std::string("save failed: ") + e.what();
+        } catch (const std::exception& e) {
+            return std::string("save failed: ") + e.what();
+        }
+        return "saved " + std::filesystem::absolute(c.text).string();
+    }
+    case Kind::ApplySetup: {
+        if (c.number < 1 || c.number > 13) return "setups are numbered 1 to 13";
+        try {
+            sim::Scenario s = m_base;
+            s.mode = m_scenario.mode;
+            sim::applySetup(s, sim::loadSetup(c.number));
+            sim::validate(s);
+            m_scenario = s;
+        } catch (const InputError& e) {
+            return std::string("setup ") + std::to_string(c.number) + ": " + e.what();
+        }
+        rebuild();
+        return "setup " + std::to_string(c.number) + ": a new swarm and canvas";
+    }
+    case Kind::ApplySwarm: {
+        if (c.equipment.empty()) return "the swarm needs at least one robot";
+        for (const auto& e : c.equipment) {
+            if (e.empty()) return "every robot needs at least one pigment";
+        }
+        try {
+            sim::Scenario s = m_base;
+            keepLive(s);
+            sim::RobotSetup custom;
+            custom.name = "custom";
+            custom.equipment = c.equipment;
+            custom.L = s.L;
+            custom.trailWidth = s.trailWidth;
+            sim::applySetup(s, custom);
+            sim::validate(s);
+            m_scenario = s;
+        } catch (const InputError& e) {
+            return std::string("swarm: ") + e.what();
+        }
+        rebuild();
+        return std::to_string(c.equipment.size()) + " robots: a new swarm and canvas";
+    }
+    case Kind::PressCentre:
+        m_pressed = true;
+        m_centre = c.point;
+        return {};
+    case Kind::MoveCentre:
+        if (m_pressed) m_centre = c.point;
+        return {};
+    case Kind::ReleaseCentre:
+        m_pressed = false;
+        if (m_hold == HoldMode::UntilReleased) m_centre.reset();
+        return {};
+    case Kind::LetGoCentre:
+        m_pressed = false;
+        m_centre.reset();
+        return {};
+    }
+    return {};
+}
+
+void GuiSession::onChordChange() {
+    if (m_hold == HoldMode::UntilNextChord && !m_pressed) m_centre.reset();
+}
+
+void GuiSession::stepOnce() {
+    // Once the user has placed a centre, the session hands the densities in
+    // every step (the scenario's own, moved while a centre is held). Until
+    // then the simulation reads its keyframes itself: a GUI run nobody
+    // touches paints what `swarmpaint simulate` paints.
+    if (m_centre || m_sim->externalDensities()) {
+        m_scenario.densitiesAt(m_sim->time(), m_field);
+        if (m_centre) m_field = centredAt(m_field, *m_centre);
+        m_sim->setDensities(m_field);
+    }
+    m_sim->step();
+
+    // The pixels this step may have touched: each robot's segment widened by
+    // the brush radius (at least the canvas's 0.75 px hairline) and a margin.
+    const auto& canvas = m_sim->canvas();
+    const double radius = std::max(0.75, 0.5 * m_sim->scenario().strokeWidthMetres() * canvas.pixelsPerMetre()) + 2.0;
+    const auto& before = m_sim->posesBefore();
+    const auto& after = m_sim->poses();
+    if (m_dirty.size() != after.size()) m_dirty.assign(after.size(), canvas::PixelRect{});
+    for (std::size_t i = 0; i < after.size(); ++i) {
+        const Vec2 a = canvas.toPixels(before[i].position);
+        const Vec2 b = canvas.toPixels(after[i].position);
+        canvas::PixelRect r{static_cast<int>(std::floor(std::min(a.x(), b.x()) - radius)),
+                            static_cast<int>(std::floor(std::min(a.y(), b.y()) - radius)),
+                            static_cast<int>(std::ceil(std::max(a.x(), b.x()) + radius)),
+                            static_cast<int>(std::ceil(std::max(a.y(), b.y()) + radius))};
+        auto& d = m_dirty[i];
+        if (d.empty()) {
+            d = r;
+        } else {
+            d = {std::min(d.x0, r.x0), std::min(d.y0, r.y0), std::max(d.x1, r.x1), std::max(d.y1, r.y1)};
+        }
+    }
+}
+
+int GuiSession::advance(double wallSeconds) {
+    if (m_paused || !(wallSeconds > 0.0)) return 0;
+    const double dt = m_scenario.dt;
+    m_accumulator += wallSeconds * m_speed;
+    int steps = 0;
+    // A small tolerance so 1/60 s frames at dt = 0.01 do not drift by rounding.
+    while (m_accumulator + 1e-12 >= dt && steps < m_maxSteps) {
+        stepOnce();
+        m_accumulator -= dt;
+        ++steps;
+    }
+    if (steps == m_maxSteps) m_accumulator = std::min(m_accumulator, dt);
+    return steps;
+}
+
+void GuiSession::runUntil(double seconds) {
+    while (m_sim->time() < seconds - 1e-9) stepOnce();
+}
+
+std::vector<canvas::PixelRect> GuiSession::takeDirty(bool& full) {
+    std::vector<canvas::PixelRect> out;
+    const auto& spec = m_sim->canvas().spec();
+    long long area = 0;
+    for (auto& d : m_dirty) {
+        if (d.empty()) continue;
+        area += static_cast<long long>(d.x1 - d.x0) * (d.y1 - d.y0);
+        out.push_back(d);
+        d = {};
+    }
+    // Long batches (a screenshot's run-up) cover most of the canvas: one full upload is cheaper.
+    full = m_fullDirty || area > static_cast<long long>(spec.widthPx) * spec.heightPx / 2;
+    m_fullDirty = false;
+    if (full) out.clear();
+    return out;
+}
+
+}  // namespace swarmpaint::app

@@ -1,0 +1,111 @@
+// The painting: the canvas texture, the heat map and the overlays, and the
+// mouse: a press sets the density centre, a drag moves it, the release lets
+// go (or not, by the hold mode).
+#include "panels.hpp"
+
+#include <algorithm>
+#include <cstdint>
+
+namespace swarmpaint::app {
+namespace {
+
+ImTextureID textureOf(unsigned id) { return reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(id)); }
+
+Vec2 clampTo(const Rect& area, const Vec2& p) {
+    return {std::clamp(p.x(), area.min.x(), area.max.x()), std::clamp(p.y(), area.min.y(), area.max.y())};
+}
+
+}  // namespace
+
+PanelLayout defaultLayout(ImVec2 display) {
+    PanelLayout l;
+    // The canvas takes the full height and at most 62 % of the width; the
+    // panels take the rest (at least 300 px), the status 120 px under them.
+    const float side = std::max(300.0f, display.x - std::min(display.y, display.x * 0.62f));
+    const float canvasW = std::max(100.0f, display.x - side);
+    l.canvasPos = {0, 0};
+    l.canvasSize = {canvasW, display.y};
+    const float statusH = 120.0f;
+    l.controlsPos = {canvasW, 0};
+    l.controlsSize = {display.x - canvasW, std::max(100.0f, display.y - statusH)};
+    l.statusPos = {canvasW, l.controlsSize.y};
+    l.statusSize = {display.x - canvasW, display.y - l.controlsSize.y};
+    return l;
+}
+
+void drawCanvasPanel(PanelContext& ctx, const PanelLayout& layout, const CanvasImages& images) {
+    const sim::Simulation& sim = ctx.session.sim();
+    const Rect area = sim.scenario().canvas;
+    ImGui::SetNextWindowPos(layout.canvasPos, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(layout.canvasSize, ImGuiCond_FirstUseEver);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(6, 6));
+    const bool open = ImGui::Begin("Canvas", nullptr,
+                                   ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoCollapse);
+    ImGui::PopStyleVar();
+    if (!open) {
+        ImGui::End();
+        return;
+    }
+    // Fit the canvas's aspect into the window, centred.
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const float aspect = static_cast<float>(area.width() / area.height());
+    ImVec2 size{avail.x, avail.x / aspect};
+    if (size.y > avail.y) size = {avail.y * aspect, avail.y};
+    size.x = std::max(size.x, 16.0f);
+    size.y = std::max(size.y, 16.0f);
+    const ImVec2 cursor = ImGui::GetCursorScreenPos();
+    const ImVec2 p0{cursor.x + std::max(0.0f, (avail.x - size.x) * 0.5f), cursor.y + std::max(0.0f, (avail.y - size.y) * 0.5f)};
+    ImGui::SetCursorScreenPos(p0);
+    ImGui::InvisibleButton("canvas", size);
+    ctx.record("canvas");
+
+    render::CanvasPlacement placement;
+    placement.min = p0;
+    placement.max = {p0.x + size.x, p0.y + size.y};
+    placement.area = area;
+
+    // The mouse: positions in metres, clamped to the canvas while dragging.
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    if (ImGui::IsItemActivated()) {
+        Command c;
+        c.kind = Command::Kind::PressCentre;
+        c.point = clampTo(area, placement.toMetres(mouse));
+        ctx.push(c);
+    } else if (ImGui::IsItemActive()) {
+        const ImVec2 d = ImGui::GetIO().MouseDelta;
+        if (d.x != 0.0f || d.y != 0.0f) {
+            Command c;
+            c.kind = Command::Kind::MoveCentre;
+            c.point = clampTo(area, placement.toMetres(mouse));
+            ctx.push(c);
+        }
+    }
+    if (ImGui::IsItemDeactivated()) ctx.push({.kind = Command::Kind::ReleaseCentre});
+    if (ImGui::IsItemHovered()) {
+        const Vec2 m = placement.toMetres(mouse);
+        ImGui::SetTooltip("(%.2f, %.2f) m: click to move the colour densities here", m.x(), m.y());
+    }
+
+    ImDrawList& list = *ImGui::GetWindowDrawList();
+    if (images.canvas != 0) {
+        list.AddImage(textureOf(images.canvas), placement.min, placement.max);
+    } else {
+        const bool light = sim.scenario().mode == canvas::Mode::Light;
+        list.AddRectFilled(placement.min, placement.max, light ? IM_COL32(0, 0, 0, 255) : IM_COL32(255, 255, 255, 255));
+    }
+    if (images.heatmap != 0 && ctx.state.view.overlays.heatmap) list.AddImage(textureOf(images.heatmap), placement.min, placement.max);
+    list.PushClipRect(placement.min, placement.max, true);
+    render::drawOverlays(list, placement, sim, ctx.state.view.overlays);
+    if (const auto centre = ctx.session.heldCentre()) {
+        const ImVec2 c = placement.toScreen(*centre);
+        list.AddCircle(c, 10.0f, IM_COL32(255, 255, 255, 230), 24, 3.0f);
+        list.AddCircle(c, 10.0f, IM_COL32(30, 30, 30, 255), 24, 1.5f);
+        list.AddLine({c.x - 16, c.y}, {c.x + 16, c.y}, IM_COL32(30, 30, 30, 255), 1.5f);
+        list.AddLine({c.x, c.y - 16}, {c.x, c.y + 16}, IM_COL32(30, 30, 30, 255), 1.5f);
+    }
+    list.PopClipRect();
+    list.AddRect(placement.min, placement.max, IM_COL32(90, 90, 90, 255));
+    ImGui::End();
+}
+
+}  // namespace swarmpaint::app

@@ -1,0 +1,29 @@
+// Time, speed, the step's profile and the last notice.
+#include "panels.hpp"
+
+namespace swarmpaint::app {
+
+void drawStatusPanel(PanelContext& ctx, const PanelLayout& layout) {
+    ImGui::SetNextWindowPos(layout.statusPos, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(layout.statusSize, ImGuiCond_FirstUseEver);
+    if (!ImGui::Begin("Status", nullptr, ImGuiWindowFlags_NoCollapse)) {
+        ImGui::End();
+        return;
+    }
+    const sim::Simulation& sim = ctx.session.sim();
+    const auto& s = sim.scenario();
+    ImGui::Text("t = %.2f s   step %lld   N = %zu   L = %.2f m   w = %.1f", sim.time(), sim.stepIndex(), s.robots.size(), s.L,
+                s.trailWidth);
+    if (ctx.stats.fps > 0.0) {
+        ImGui::Text("%.0f fps (%.1f ms a frame)%s", ctx.stats.fps, ctx.stats.frameMs, ctx.session.paused() ? "   paused" : "");
+    } else {
+        ImGui::Text("%s", ctx.session.paused() ? "paused" : "running");
+    }
+    // Timings only when measured: screenshots stay the same from run to run.
+    const auto& p = sim.profile();
+    if (ctx.stats.fps > 0.0) ImGui::Text("step: coverage %.0f us, physics %.0f us, paint %.0f us", p.coverage * 1e6, p.physics * 1e6, p.paint * 1e6);
+    if (!ctx.state.message.empty()) ImGui::TextWrapped("%s", ctx.state.message.c_str());
+    ImGui::End();
+}
+
+}  // namespace swarmpaint::app

@@ -1,0 +1,113 @@
+#include "swarmpaint/render/canvas_texture.hpp"
+
+#include "gl_api.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace swarmpaint::render {
+namespace {
+
+// Linear light in [0, 1] -> sRGB byte, sampled at 4096 points: the curve's
+// steepest slope (12.92 near black) moves less than one byte per entry.
+constexpr int kLutSize = 4096;
+
+const std::array<std::uint8_t, kLutSize>& srgbTable() {
+    static const std::array<std::uint8_t, kLutSize> table = [] {
+        std::array<std::uint8_t, kLutSize> t{};
+        for (int i = 0; i < kLutSize; ++i) t[static_cast<std::size_t>(i)] = canvas::linearToSrgb8(i / double(kLutSize - 1));
+        return t;
+    }();
+    return table;
+}
+
+std::uint8_t toByte(float linear, const std::array<std::uint8_t, kLutSize>& table) {
+    const float c = std::clamp(linear, 0.0f, 1.0f);
+    return table[static_cast<std::size_t>(c * float(kLutSize - 1) + 0.5f)];
+}
+
+}  // namespace
+
+void CanvasConverter::reset(const canvas::Canvas& canvas) {
+    m_width = canvas.spec().widthPx;
+    m_height = canvas.spec().heightPx;
+    m_rgba.assign(static_cast<std::size_t>(m_width) * static_cast<std::size_t>(m_height) * 4, 255);
+}
+
+canvas::PixelRect CanvasConverter::clip(canvas::PixelRect r) const {
+    r.x0 = std::max(r.x0, 0);
+    r.y0 = std::max(r.y0, 0);
+    r.x1 = std::min(r.x1, m_width);
+    r.y1 = std::min(r.y1, m_height);
+    return r;
+}
+
+std::size_t CanvasConverter::convert(const canvas::Canvas& canvas, canvas::PixelRect rect) {
+    if (canvas.spec().widthPx != m_width || canvas.spec().heightPx != m_height) reset(canvas);
+    const canvas::PixelRect r = clip(rect);
+    if (r.empty()) return 0;
+    const auto& table = srgbTable();
+    for (int y = r.y0; y < r.y1; ++y) {
+        std::uint8_t* out = m_rgba.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(m_width) + static_cast<std::size_t>(r.x0)) * 4;
+        for (int x = r.x0; x < r.x1; ++x, out += 4) {
+            const auto rgb = canvas.linearRgb(x, y);
+            out[0] = toByte(rgb[0], table);
+            out[1] = toByte(rgb[1], table);
+            out[2] = toByte(rgb[2], table);
+            out[3] = 255;
+        }
+    }
+    return static_cast<std::size_t>(r.x1 - r.x0) * static_cast<std::size_t>(r.y1 - r.y0);
+}
+
+CanvasTexture::~CanvasTexture() {
+    if (m_texture != 0) glDeleteTextures(1, &m_texture);
+}
+
+void CanvasTexture::uploadAll(const canvas::Canvas& canvas) {
+    m_converter.reset(canvas);
+    m_lastUpload = m_converter.convert(canvas, {0, 0, m_converter.width(), m_converter.height()});
+    if (m_texture == 0) glGenTextures(1, &m_texture);
+    glBindTexture(GL_TEXTURE_2D, m_texture);
+    // Linear filtering: the canvas is usually shown smaller than its pixels.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, m_converter.width(), m_converter.height(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 m_converter.rgba().data());
+}
+
+void CanvasTexture::uploadRects(const canvas::Canvas& canvas, std::span<const canvas::PixelRect> rects) {
+    if (m_texture == 0 || canvas.spec().widthPx != width() || canvas.spec().heightPx != height()) {
+        uploadAll(canvas);
+        return;
+    }
+    m_lastUpload = 0;
+    glBindTexture(GL_TEXTURE_2D, m_texture);
+    for (const auto& rect : rects) {
+        const canvas::PixelRect r = m_converter.clip(rect);
+        if (r.empty()) continue;
+        m_lastUpload += m_converter.convert(canvas, r);
+        upload(r);
+    }
+    // Leave the unpack state as the ImGui backend expects it.
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+}
+
+void CanvasTexture::upload(const canvas::PixelRect& r) {
+    // The staging image is full size; the unpack parameters pick the
+    // rectangle out of it, so no copy is made.
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, m_converter.width());
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, r.x0);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, r.y0);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, GL_RGBA, GL_UNSIGNED_BYTE, m_converter.rgba().data());
+}
+
+}  // namespace swarmpaint::render
