@@ -33,3 +33,13 @@ target_compile_definitions(test_cli PRIVATE SWARMPAINT_EXE="$<TARGET_FILE:swarmp
 add_dependencies(test_cli swarmpaint)
 swarmpaint_add_test(test_music unit SOURCES music/test_midi_file.cpp music/test_chord.cpp music/test_harmonic_function.cpp music/test_chroma.cpp music/test_audio.cpp
     music/test_chord_decoder.cpp music/test_key_finder.cpp music/test_analyzer.cpp DEPS swarmpaint::music)
+# The window: panel logic and scripted input with no GPU (unit), and
+# off-screen OSMesa screenshots (gl).
+swarmpaint_add_test(test_gui unit SOURCES app/test_gui.cpp DEPS swarmpaint::app)
+swarmpaint_add_test(test_gl gl SOURCES render/test_gl.cpp DEPS swarmpaint::app)
+swarmpaint_add_test(test_gui_cli unit SOURCES app/test_gui_cli.cpp DEPS swarmpaint::canvas)
+target_compile_definitions(test_gui_cli PRIVATE SWARMPAINT_EXE="$<TARGET_FILE:swarmpaint>")
+add_dependencies(test_gui_cli swarmpaint)
+# test_gl also runs `swarmpaint screenshot` (OSMesa) as a user would.
+target_compile_definitions(test_gl PRIVATE SWARMPAINT_EXE="$<TARGET_FILE:swarmpaint>")
+add_dependencies(test_gl swarmpaint)

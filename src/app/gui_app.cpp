@@ -81,6 +81,8 @@ void GuiApp::frame(double wallSeconds, const FrameStats& stats) {
         std::string notice = m_session.apply(c);
         if (!notice.empty()) m_state.message = std::move(notice);
     }
+    // The state ends the frame as the simulation now is (a preset's L, a new swarm).
+    if (!m_commands.empty()) syncFromSession();
 }
 
 }  // namespace swarmpaint::app

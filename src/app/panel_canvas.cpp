@@ -3,6 +3,8 @@
 // go (or not, by the hold mode).
 #include "panels.hpp"
 
+#include "swarmpaint/render/canvas_texture.hpp"
+
 #include <algorithm>
 #include <cstdint>
 
@@ -40,7 +42,9 @@ void drawCanvasPanel(PanelContext& ctx, const PanelLayout& layout, const CanvasI
     ImGui::SetNextWindowSize(layout.canvasSize, ImGuiCond_FirstUseEver);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(6, 6));
     const bool open = ImGui::Begin("Canvas", nullptr,
-                                   ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoCollapse);
+                                   ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoCollapse |
+                                       // The clear colour is the background: one full-size blended layer less.
+                                       ImGuiWindowFlags_NoBackground);
     ImGui::PopStyleVar();
     if (!open) {
         ImGui::End();
@@ -88,7 +92,7 @@ void drawCanvasPanel(PanelContext& ctx, const PanelLayout& layout, const CanvasI
 
     ImDrawList& list = *ImGui::GetWindowDrawList();
     if (images.canvas != 0) {
-        list.AddImage(textureOf(images.canvas), placement.min, placement.max);
+        render::addOpaqueImage(list, images.canvas, placement.min, placement.max);
     } else {
         const bool light = sim.scenario().mode == canvas::Mode::Light;
         list.AddRectFilled(placement.min, placement.max, light ? IM_COL32(0, 0, 0, 255) : IM_COL32(255, 255, 255, 255));

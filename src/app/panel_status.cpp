@@ -12,8 +12,8 @@ void drawStatusPanel(PanelContext& ctx, const PanelLayout& layout) {
     }
     const sim::Simulation& sim = ctx.session.sim();
     const auto& s = sim.scenario();
-    ImGui::Text("t = %.2f s   step %lld   N = %zu   L = %.2f m   w = %.1f", sim.time(), sim.stepIndex(), s.robots.size(), s.L,
-                s.trailWidth);
+    ImGui::Text("t = %.2f s   step %lld", sim.time(), sim.stepIndex());
+    ImGui::Text("N = %zu   L = %.2f m   w = %.1f", s.robots.size(), s.L, s.trailWidth);
     if (ctx.stats.fps > 0.0) {
         ImGui::Text("%.0f fps (%.1f ms a frame)%s", ctx.stats.fps, ctx.stats.frameMs, ctx.session.paused() ? "   paused" : "");
     } else {

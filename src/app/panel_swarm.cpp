@@ -99,7 +99,7 @@ void drawSwarmPanel(PanelContext& ctx) {
 
     const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit |
                                   ImGuiTableFlags_ScrollY;
-    const float rows = static_cast<float>(std::min<std::size_t>(swarm.equipment.size(), 12) + 1);
+    const float rows = static_cast<float>(std::min<std::size_t>(swarm.equipment.size(), 8) + 1);
     if (ImGui::BeginTable("equipment", 4, flags, ImVec2(0, rows * (ImGui::GetFrameHeight() + 2.0f) + 4.0f))) {
         ImGui::TableSetupScrollFreeze(0, 1);
         ImGui::TableSetupColumn("robot");

@@ -110,4 +110,18 @@ void CanvasTexture::upload(const canvas::PixelRect& r) {
     glTexSubImage2D(GL_TEXTURE_2D, 0, r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, GL_RGBA, GL_UNSIGNED_BYTE, m_converter.rgba().data());
 }
 
+namespace {
+
+// Runs inside ImGui_ImplOpenGL3_RenderDrawData, with the context current.
+void disableBlend(const ImDrawList*, const ImDrawCmd*) { glDisable(GL_BLEND); }
+
+}  // namespace
+
+void addOpaqueImage(ImDrawList& list, unsigned texture, const ImVec2& min, const ImVec2& max) {
+    list.AddCallback(&disableBlend, nullptr);
+    list.AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(texture)), min, max);
+    // The backend sets its state (blending on) again before the next command.
+    list.AddCallback(ImDrawCallback_ResetRenderState, nullptr);
+}
+
 }  // namespace swarmpaint::render

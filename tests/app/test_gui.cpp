@@ -1,0 +1,248 @@
+// The window without a display or a GPU: panel logic, the fixed-step
+// accumulator, determinism of an untouched session, and scripted input
+// through HeadlessUi (a click on the canvas moves the densities; the L
+// slider changes the turn rate at once).
+#include "testing.hpp"
+
+#include "swarmpaint/app/gui.hpp"
+#include "swarmpaint/render/canvas_texture.hpp"
+#include "swarmpaint/sim/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+using namespace swarmpaint;
+using app::Command;
+using app::HeadlessUi;
+using app::InjectedInput;
+
+sim::Scenario shortScenario() { return sim::loadScenario(swarmpaint::testing::sourcePath("shared/short_scenario.json").string()); }
+
+constexpr int kWidth = 1100;
+constexpr int kHeight = 700;
+
+TEST(GuiPanels, SwarmEditsKeepEveryRobotPainting) {
+    app::SwarmState s;
+    app::resizeSwarm(s, 3);
+    ASSERT_EQ(s.equipment.size(), 3u);
+    EXPECT_EQ(s.equipment[2].letters(), "CMY");
+    EXPECT_TRUE(app::togglePigment(s, 0, 0));   // CMY -> MY
+    EXPECT_TRUE(app::togglePigment(s, 0, 1));   // MY -> Y
+    EXPECT_FALSE(app::togglePigment(s, 0, 2));  // the last pigment stays
+    EXPECT_EQ(s.equipment[0].letters(), "Y");
+    EXPECT_FALSE(app::togglePigment(s, 7, 0));  // no such robot
+    app::resizeSwarm(s, 0);
+    EXPECT_EQ(s.equipment.size(), 1u);
+    app::resizeSwarm(s, 1000);
+    EXPECT_EQ(static_cast<int>(s.equipment.size()), app::kMaxRobots);
+}
+
+TEST(GuiPanels, CentringMovesTheMassCentreOnly) {
+    coverage::DensityField f;
+    f[0].terms.push_back({Vec2(2, 2), Vec2(1, 1), 1.0});
+    f[2].terms.push_back({Vec2(6, 2), Vec2(2, 1), 3.0});
+    const auto c = app::densityMassCentre(f);
+    ASSERT_TRUE(c);
+    EXPECT_NEAR(c->x(), 5.0, 1e-12);   // (1*2 + 3*6) / 4
+    const auto moved = app::centredAt(f, Vec2(10, 10));
+    const auto c2 = app::densityMassCentre(moved);
+    EXPECT_NEAR(c2->x(), 10.0, 1e-12);
+    EXPECT_NEAR(c2->y(), 10.0, 1e-12);
+    EXPECT_NEAR((moved[2].terms[0].mean - moved[0].terms[0].mean).x(), 4.0, 1e-12);   // shape kept
+    EXPECT_EQ(moved[2].terms[0].sigma, f[2].terms[0].sigma);
+    EXPECT_FALSE(app::densityMassCentre(coverage::DensityField{}));
+}
+
+TEST(GuiSession, AccumulatorStepsAtTheFixedRate) {
+    app::GuiSession s(shortScenario());
+    int steps = 0;
+    for (int i = 0; i < 60; ++i) steps += s.advance(1.0 / 60.0);   // one second of 60 Hz frames
+    EXPECT_EQ(steps, 100);                                          // dt = 0.01 s
+    EXPECT_NEAR(s.sim().time(), 1.0, 1e-9);
+    // A stalled frame is capped, not caught up.
+    EXPECT_EQ(s.advance(5.0), s.maxStepsPerAdvance());
+    s.apply({.kind = Command::Kind::SetPaused, .flag = true});
+    EXPECT_EQ(s.advance(1.0), 0);
+    s.apply({.kind = Command::Kind::StepOnce});
+    EXPECT_EQ(s.sim().stepIndex(), 100 + s.maxStepsPerAdvance() + 1);
+}
+
+TEST(GuiSession, UntouchedSessionPaintsWhatSimulatePaints) {
+    // Frames of uneven length: the painting depends on simulated time only.
+    app::GuiSession s(shortScenario());
+    const double frames[] = {0.016, 0.033, 0.007, 0.1, 0.016};
+    for (int i = 0; i < 40; ++i) s.advance(frames[i % 5]);
+    sim::Simulation reference(shortScenario());
+    while (reference.stepIndex() < s.sim().stepIndex()) reference.step();
+    EXPECT_EQ(reference.stateDigest(), s.sim().stateDigest());
+}
+
+TEST(GuiSession, DirtyRectanglesCoverEveryPaintedPixel) {
+    // Converting only the reported rectangles each frame must give the same
+    // picture as converting the whole canvas at the end.
+    app::GuiSession s(shortScenario());
+    render::CanvasConverter partial, full;
+    bool wholeCanvas = false;
+    for (int frame = 0; frame < 90; ++frame) {
+        s.advance(1.0 / 60.0);
+        const auto rects = s.takeDirty(wholeCanvas);
+        if (wholeCanvas) {
+            partial.reset(s.sim().canvas());
+            partial.convert(s.sim().canvas(), {0, 0, 256, 256});
+        }
+        for (const auto& r : rects) partial.convert(s.sim().canvas(), r);
+    }
+    full.reset(s.sim().canvas());
+    full.convert(s.sim().canvas(), {0, 0, 256, 256});
+    EXPECT_EQ(partial.rgba(), full.rgba());
+}
+
+TEST(GuiSession, DisplayConversionIsWithinOneByteOfThePng) {
+    sim::Simulation sim(shortScenario());
+    sim.runUntil(1.0);
+    render::CanvasConverter c;
+    c.reset(sim.canvas());
+    c.convert(sim.canvas(), {0, 0, 256, 256});
+    const auto png = sim.canvas().toImage();
+    int worst = 0;
+    for (std::size_t i = 0; i < 256u * 256u; ++i) {
+        for (int ch = 0; ch < 3; ++ch) worst = std::max(worst, std::abs(int(c.rgba()[4 * i + ch]) - int(png.rgb[3 * i + ch])));
+    }
+    EXPECT_LE(worst, 1);
+}
+
+TEST(GuiSession, BadCommandsGiveNoticesNotCrashes) {
+    app::GuiSession s(shortScenario());
+    EXPECT_FALSE(s.apply({.kind = Command::Kind::SetL, .value = -1.0}).empty());
+    EXPECT_DOUBLE_EQ(s.sim().scenario().L, 1.0);
+    EXPECT_FALSE(s.apply({.kind = Command::Kind::ApplySetup, .number = 99}).empty());
+    EXPECT_FALSE(s.apply({.kind = Command::Kind::Save, .text = "/no/such/folder/x.png"}).empty());
+    Command empty{.kind = Command::Kind::ApplySwarm};
+    empty.equipment = {PigmentSet(1), PigmentSet()};
+    EXPECT_NE(s.apply(empty).find("pigment"), std::string::npos);
+    EXPECT_EQ(s.sim().equipment().size(), 6u);
+}
+
+TEST(GuiSession, PresetsAndSwarmEditsRestart) {
+    app::GuiSession s(shortScenario());
+    s.advance(0.5);
+    s.apply({.kind = Command::Kind::ApplySetup, .number = 3});
+    EXPECT_EQ(s.sim().equipment().size(), 12u);
+    EXPECT_EQ(s.sim().stepIndex(), 0);
+    Command c{.kind = Command::Kind::ApplySwarm};
+    c.equipment = {PigmentSet(1), PigmentSet(2), PigmentSet(4)};
+    s.apply(c);
+    EXPECT_EQ(s.sim().equipment().size(), 3u);
+    EXPECT_EQ(s.sim().equipment()[1].letters(), "M");
+}
+
+InjectedInput at(ImVec2 p, bool down) { return {.mouse = p, .leftDown = down}; }
+
+// The canvas widget's point for a position in metres.
+ImVec2 canvasPoint(const HeadlessUi& ui, const Vec2& metres, const Rect& area) {
+    const auto& r = ui.widgets().at("canvas");
+    return {r.min.x + static_cast<float>((metres.x() - area.min.x()) / area.width()) * (r.max.x - r.min.x),
+            r.min.y + static_cast<float>((area.max.y() - metres.y()) / area.height()) * (r.max.y - r.min.y)};
+}
+
+TEST(GuiInteraction, ClickAndDragOnTheCanvasMoveTheDensities) {
+    HeadlessUi ui(shortScenario(), kWidth, kHeight, false);
+    ui.frame(0.0);
+    const Rect area = ui.session().sim().scenario().canvas;
+    const Vec2 target(4.0, 15.0);
+    ui.frame(0.0, at(canvasPoint(ui, target, area), false));   // hover
+    ui.frame(0.01, at(canvasPoint(ui, target, area), true));   // press; the step comes first, the command after
+    ASSERT_TRUE(ui.session().heldCentre());
+    EXPECT_NEAR(ui.session().heldCentre()->x(), target.x(), 0.05);
+    EXPECT_NEAR(ui.session().heldCentre()->y(), target.y(), 0.05);
+    ui.frame(0.01, at(canvasPoint(ui, target, area), true));   // this step uses the held centre
+    auto c = app::densityMassCentre(ui.session().sim().densities());
+    ASSERT_TRUE(c);
+    EXPECT_NEAR(c->x(), target.x(), 0.05);
+    EXPECT_NEAR(c->y(), target.y(), 0.05);
+
+    const Vec2 dragged(15.0, 6.0);
+    ui.frame(0.0, at(canvasPoint(ui, dragged, area), true));   // drag
+    ui.frame(0.01, at(canvasPoint(ui, dragged, area), true));
+    c = app::densityMassCentre(ui.session().sim().densities());
+    EXPECT_NEAR(c->x(), dragged.x(), 0.05);
+    EXPECT_NEAR(c->y(), dragged.y(), 0.05);
+
+    ui.frame(0.0, at(canvasPoint(ui, dragged, area), false));  // release: held until released
+    EXPECT_FALSE(ui.session().heldCentre());
+    ui.frame(0.01);
+    c = app::densityMassCentre(ui.session().sim().densities());
+    const auto own = app::densityMassCentre(ui.session().scenario().densitiesAt(ui.session().sim().time() - 0.01));
+    EXPECT_NEAR(c->x(), own->x(), 1e-9);   // the scenario's own densities again
+}
+
+TEST(GuiInteraction, HoldUntilNextChordKeepsTheCentreAfterRelease) {
+    HeadlessUi ui(shortScenario(), kWidth, kHeight, false);
+    ui.state().view.hold = app::HoldMode::UntilNextChord;
+    ui.frame(0.0);
+    const ImVec2 p = ui.widgets().at("canvas").centre();
+    ui.frame(0.0, at(p, false));
+    ui.frame(0.0, at(p, true));
+    ui.frame(0.0, at(p, false));
+    ASSERT_TRUE(ui.session().heldCentre());
+    ui.session().onChordChange();   // the music hook lets go
+    EXPECT_FALSE(ui.session().heldCentre());
+}
+
+TEST(GuiInteraction, TheLSliderChangesTheTurnRateAtOnce) {
+    // Two windows in lock step; in one the user drags L from 1 m to about 5 m.
+    HeadlessUi moved(shortScenario(), kWidth, kHeight, false);
+    HeadlessUi still(shortScenario(), kWidth, kHeight, false);
+    for (int i = 0; i < 30; ++i) {
+        moved.frame(1.0 / 60.0);
+        still.frame(1.0 / 60.0);
+    }
+    const auto slider = moved.widgets().at("L");
+    // 0.2..10 m on a log scale: 82 % of the way is about 5 m (the grab's padding moves it up a little).
+    const ImVec2 p{slider.min.x + 0.82f * (slider.max.x - slider.min.x), slider.centre().y};
+    moved.frame(0.0, at(p, false));
+    moved.frame(0.0, at(p, true));
+    moved.frame(0.0, at(p, false));
+    const double L = moved.session().sim().scenario().L;
+    EXPECT_GT(L, 3.5);
+    EXPECT_LT(L, 10.0);
+    EXPECT_DOUBLE_EQ(moved.state().painting.L, L);
+
+    // One step each from the same poses: omega = (1/L) [-sin, cos] . u, so omega * L agrees.
+    moved.frame(0.01);
+    still.frame(0.01);
+    const auto& a = moved.session().sim().commands();
+    const auto& b = still.session().sim().commands();
+    ASSERT_EQ(a.size(), b.size());
+    int compared = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        if (std::abs(b[i].turnRate) < 1e-6 || std::abs(b[i].turnRate) >= 29.9) continue;   // none or saturated
+        EXPECT_NEAR(a[i].turnRate * L, b[i].turnRate * 1.0, 1e-9 * std::abs(b[i].turnRate));
+        EXPECT_LT(std::abs(a[i].turnRate), std::abs(b[i].turnRate));
+        ++compared;
+    }
+    EXPECT_GT(compared, 0);
+}
+
+TEST(GuiInteraction, PanelsRunWithoutAGpuAndButtonsWork) {
+    HeadlessUi ui(shortScenario(), kWidth, kHeight, false);
+    ui.frame(0.0);
+    const ImVec2 pause = ui.widgets().at("pause").centre();
+    ui.frame(0.0, at(pause, false));
+    ui.frame(0.0, at(pause, true));
+    ui.frame(0.0, at(pause, false));
+    EXPECT_TRUE(ui.session().paused());
+    ui.frame(1.0);
+    EXPECT_EQ(ui.session().sim().stepIndex(), 0);
+    const ImVec2 setup = ui.widgets().at("setup 3").centre();
+    ui.frame(0.0, at(setup, false));
+    ui.frame(0.0, at(setup, true));
+    ui.frame(0.0, at(setup, false));
+    EXPECT_EQ(ui.session().sim().equipment().size(), 12u);
+    EXPECT_EQ(ui.state().swarm.equipment.size(), 12u);
+}
+
+}  // namespace

@@ -1,0 +1,73 @@
+// `swarmpaint gui` and `swarmpaint screenshot` as a user meets them: no
+// display gives one clear line and exit 2; bad options exit 2; a screenshot
+// (tests/render/test_gl.cpp) is written with no display.
+#include "testing.hpp"
+
+#include "swarmpaint/canvas/image.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+    int code = -1;
+    std::string err;
+};
+
+Result run(const std::string& args, const fs::path& dir) {
+    const fs::path err = dir / "stderr.txt";
+    // No display, and a config folder inside the scratch directory.
+    const std::string cmd = "cd '" + dir.string() + "' && env -u DISPLAY -u WAYLAND_DISPLAY XDG_CONFIG_HOME='" + dir.string() +
+                            "/xdg' '" SWARMPAINT_EXE "' " + args + " >/dev/null 2>'" + err.string() + "' </dev/null";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::ifstream in(err);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    r.err = ss.str();
+    return r;
+}
+
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+TEST(GuiCli, NoDisplaySaysSoAndSuggestsScreenshot) {
+    const auto dir = swarmpaint::testing::scratchDir("gui-cli-nodisplay");
+    const Result r = run("gui", dir);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("no display"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("swarmpaint screenshot"), std::string::npos) << r.err;
+    EXPECT_EQ(lines(r.err), 1);
+}
+
+TEST(GuiCli, BadOptionsExitTwo) {
+    const auto dir = swarmpaint::testing::scratchDir("gui-cli-bad");
+    for (const std::string args : {"screenshot", "screenshot --out", "screenshot --size 10x10 --out a.png",
+                                   "screenshot --size big --out a.png", "screenshot no-such.json --out a.png",
+                                   "screenshot --seconds -1 --out a.png", "screenshot --setup 99 --out a.png",
+                                   "screenshot --out /no/such/folder/a.png", "gui --bench-frames 0", "gui --frobnicate",
+                                   "gui a.json b.json"}) {
+        const Result r = run(args, dir);
+        EXPECT_EQ(r.code, 2) << args << ": " << r.err;
+        EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+    }
+    EXPECT_FALSE(fs::exists(dir / "a.png"));
+}
+
+TEST(GuiCli, HelpNamesTheCommands) {
+    const auto dir = swarmpaint::testing::scratchDir("gui-cli-help");
+    EXPECT_EQ(run("help gui", dir).code, 0);
+    EXPECT_EQ(run("screenshot --help", dir).code, 0);
+}
+
+}  // namespace

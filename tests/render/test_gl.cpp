@@ -1,0 +1,88 @@
+// The window drawn off-screen with OSMesa (label gl): a golden screenshot of
+// the whole window with a per-channel tolerance and a cap on the share of
+// differing pixels, and the canvas texture against the CPU canvas.
+#include "testing.hpp"
+
+#include "swarmpaint/app/gui.hpp"
+#include "swarmpaint/render/offscreen_context.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace {
+
+using namespace swarmpaint;
+
+sim::Scenario shortScenario() { return sim::loadScenario(swarmpaint::testing::sourcePath("shared/short_scenario.json").string()); }
+
+TEST(Gl, OffscreenContextClearsAndReadsBack) {
+    render::OffscreenContext gl(64, 32);
+    const auto image = gl.readPixels();
+    EXPECT_EQ(image.width, 64);
+    EXPECT_EQ(image.height, 32);
+    EXPECT_THROW(render::OffscreenContext(0, 10), std::runtime_error);
+}
+
+TEST(Gl, GuiScreenshotMatchesGolden) {
+    app::HeadlessUi ui(shortScenario(), 960, 600, true);
+    ui.state().view.overlays.voronoi = {true, false, false};
+    ui.state().view.overlays.centroids = true;
+    ui.session().runUntil(2.0);
+    for (int i = 0; i < 3; ++i) ui.frame(0.0);
+    const auto image = ui.screenshot();
+    // Text and lines are rasterised by llvmpipe; another Mesa may move edges by a shade.
+    EXPECT_TRUE(swarmpaint::testing::matchesGolden(image, "gui_short", 24, 0.01));
+}
+
+TEST(Gl, CanvasOnScreenShowsThePainting) {
+    // The canvas fills its widget: the screenshot's pixel at a painted spot
+    // has the painting's colour (within filtering), a blank spot is paper.
+    app::HeadlessUi ui(shortScenario(), 960, 600, true);
+    ui.state().view.overlays.robots = false;
+    ui.session().runUntil(3.0);
+    for (int i = 0; i < 3; ++i) ui.frame(0.0);
+    const auto shot = ui.screenshot();
+    const auto painting = ui.session().sim().canvas().toImage();
+    const auto r = ui.widgets().at("canvas");
+    int checked = 0;
+    for (int y = 8; y < 256; y += 16) {
+        for (int x = 8; x < 256; x += 16) {
+            const auto* p = painting.pixel(x, y);
+            // Compare only where the painting is flat (the 3x3 around it is the same).
+            bool flat = true;
+            for (int dy = -3; dy <= 3 && flat; ++dy)
+                for (int dx = -3; dx <= 3 && flat; ++dx)
+                    for (int c = 0; c < 3; ++c) flat = flat && std::abs(painting.pixel(x + dx, y + dy)[c] - p[c]) <= 2;
+            if (!flat) continue;
+            const int sx = static_cast<int>(r.min.x + (static_cast<float>(x) + 0.5f) / 256.0f * (r.max.x - r.min.x));
+            const int sy = static_cast<int>(r.min.y + (static_cast<float>(y) + 0.5f) / 256.0f * (r.max.y - r.min.y));
+            const auto* s = shot.pixel(sx, sy);
+            for (int c = 0; c < 3; ++c) EXPECT_NEAR(s[c], p[c], 3) << "at canvas pixel " << x << "," << y;
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 50);
+}
+
+TEST(Gl, ScreenshotCommandWithoutADisplay) {
+    namespace fs = std::filesystem;
+    const auto dir = swarmpaint::testing::scratchDir("gl-screenshot-command");
+    const std::string scenario = swarmpaint::testing::sourcePath("shared/short_scenario.json").string();
+    const std::string cmd = "cd '" + dir.string() + "' && env -u DISPLAY -u WAYLAND_DISPLAY XDG_CONFIG_HOME='" + dir.string() +
+                            "/xdg' '" SWARMPAINT_EXE "' screenshot '" + scenario +
+                            "' --seconds 1 --size 640x400 --out ui.png >/dev/null 2>&1";
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    const auto image = canvas::readPng((dir / "ui.png").string());
+    EXPECT_EQ(image.width, 640);
+    EXPECT_EQ(image.height, 400);
+    // No layout file in the working directory, nor in the config folder (screenshots read no settings).
+    EXPECT_FALSE(fs::exists(dir / "imgui.ini"));
+    EXPECT_FALSE(fs::exists(dir / "xdg"));
+}
+
+}  // namespace
