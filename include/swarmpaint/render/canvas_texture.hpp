@@ -6,6 +6,8 @@
 
 #include "swarmpaint/canvas/canvas.hpp"
 
+#include <imgui.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -62,5 +64,10 @@ private:
     unsigned m_texture = 0;
     std::size_t m_lastUpload = 0;
 };
+
+// Adds texture `texture` as an opaque image to `list`: blending is switched
+// off for it (the painting covers its rectangle; under llvmpipe, blending
+// the largest quad on screen is a good part of a frame).
+void addOpaqueImage(ImDrawList& list, unsigned texture, const ImVec2& min, const ImVec2& max);
 
 }  // namespace swarmpaint::render
