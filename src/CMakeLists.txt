@@ -81,7 +81,7 @@ target_include_directories(swarmpaint_render PUBLIC ${SWARMPAINT_IMGUI_INCLUDEDI
 swarmpaint_add_module(app
     SOURCES app/cli.cpp app/commands.cpp app/analyze_command.cpp app/progress.cpp
             app/gui_session.cpp app/gui_app.cpp app/headless_ui.cpp app/gui_settings.cpp app/gui_commands.cpp
-            app/panel_canvas.cpp app/panel_painting.cpp app/panel_swarm.cpp app/panel_overlays.cpp
+            app/panel_canvas.cpp app/panel_scenario.cpp app/panel_painting.cpp app/panel_swarm.cpp app/panel_overlays.cpp
             app/panel_music.cpp app/panel_status.cpp
     PUBLIC_DEPS swarmpaint::sim swarmpaint::music swarmpaint::render
     PRIVATE_DEPS nlohmann_json::nlohmann_json glfw)

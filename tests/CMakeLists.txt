@@ -43,3 +43,5 @@ add_dependencies(test_gui_cli swarmpaint)
 # test_gl also runs `swarmpaint screenshot` (OSMesa) as a user would.
 target_compile_definitions(test_gl PRIVATE SWARMPAINT_EXE="$<TARGET_FILE:swarmpaint>")
 add_dependencies(test_gl swarmpaint)
+# test_gui also checks the settings file of src/app (a private header).
+target_include_directories(test_gui PRIVATE ${PROJECT_SOURCE_DIR}/src/app)

@@ -8,6 +8,7 @@ GuiApp::GuiApp(sim::Scenario scenario, bool gpu) : m_session(std::move(scenario)
         m_heatmapTexture = std::make_unique<render::RgbaTexture>();
     }
     m_state.painting.mode = m_session.scenario().mode;
+    m_state.scenario.path = m_session.scenario().sourceFile;
     syncFromSession();
 }
 
@@ -52,7 +53,11 @@ void GuiApp::frame(double wallSeconds, const FrameStats& stats) {
     syncFromSession();
     updateTextures();
 
-    const PanelLayout layout = defaultLayout(ImGui::GetIO().DisplaySize);
+    PanelLayout layout = defaultLayout(ImGui::GetIO().DisplaySize);
+    if (m_state.resetLayout) {
+        layout.cond = ImGuiCond_Always;
+        m_state.resetLayout = false;
+    }
     m_commands.clear();
     PanelContext ctx{m_state, m_session, m_commands, m_widgets, stats};
     CanvasImages images;
@@ -62,10 +67,11 @@ void GuiApp::frame(double wallSeconds, const FrameStats& stats) {
     }
     drawCanvasPanel(ctx, layout, images);
 
-    ImGui::SetNextWindowPos(layout.controlsPos, ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(layout.controlsSize, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos(layout.controlsPos, layout.cond);
+    ImGui::SetNextWindowSize(layout.controlsSize, layout.cond);
     if (ImGui::Begin("Controls", nullptr, ImGuiWindowFlags_NoCollapse)) {
         ImGui::PushItemWidth(-90.0f);
+        drawScenarioPanel(ctx);
         drawPaintingPanel(ctx);
         drawSwarmPanel(ctx);
         drawOverlaysPanel(ctx);
@@ -78,8 +84,13 @@ void GuiApp::frame(double wallSeconds, const FrameStats& stats) {
     // The hold mode may have changed in the panel: set it before the release is applied.
     m_session.setHoldMode(m_state.view.hold);
     for (const Command& c : m_commands) {
+        const int before = m_session.generation();
         std::string notice = m_session.apply(c);
         if (!notice.empty()) m_state.message = std::move(notice);
+        if (c.kind == Command::Kind::OpenScenario && m_session.generation() != before) {
+            rememberRecent(m_state.scenario.recent, c.text);
+            m_state.scenario.path = c.text;
+        }
     }
     // The state ends the frame as the simulation now is (a preset's L, a new swarm).
     if (!m_commands.empty()) syncFromSession();

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -36,6 +37,19 @@ sim::Scenario loadGuiScenario(const std::optional<std::string>& path, const std:
 const char* const kNoDisplay =
     "gui: no display (DISPLAY and WAYLAND_DISPLAY are not set); run it under 'xvfb-run -s \"-screen 0 1400x900x24\"', "
     "or use 'swarmpaint screenshot [SCENARIO] --out ui.png' for a picture of the window without one";
+
+// Ctrl-C or a kill in the terminal closes the window as the close button
+// does, so settings and layout are still saved.
+volatile std::sig_atomic_t g_stopRequested = 0;
+void requestStop(int) { g_stopRequested = 1; }
+
+// Files dropped on the window go to the scenario panel (GLFW calls back
+// from glfwPollEvents, on the UI thread).
+UiState* g_dropTarget = nullptr;
+void onDrop(GLFWwindow*, int count, const char** paths) {
+    if (g_dropTarget == nullptr) return;
+    for (int i = 0; i < count; ++i) g_dropTarget->scenario.dropped.emplace_back(paths[i]);
+}
 
 void glfwError(int code, const char* text) { std::fprintf(stderr, "swarmpaint: glfw error %d: %s\n", code, text); }
 
@@ -114,6 +128,13 @@ int runGui(const GuiOptions& o) {
         render::ImGuiRenderer renderer;
         GuiApp app(std::move(scenario), true);
         app.state().view = settings.view;
+        app.state().scenario.recent = settings.recent;
+        if (o.scenarioPath) rememberRecent(app.state().scenario.recent, std::filesystem::absolute(*o.scenarioPath).string());
+        g_dropTarget = &app.state();
+        glfwSetDropCallback(window, onDrop);
+        g_stopRequested = 0;
+        const auto oldInt = std::signal(SIGINT, requestStop);
+        const auto oldTerm = std::signal(SIGTERM, requestStop);
         app.state().painting.savePath = settings.savePath;
         app.session().apply({.kind = Command::Kind::SetSpeed, .value = settings.speed});
 
@@ -123,6 +144,7 @@ int runGui(const GuiOptions& o) {
         int frames = 0;
         while (!glfwWindowShouldClose(window)) {
             glfwPollEvents();
+            if (g_stopRequested) break;
             const auto now = Clock::now();
             // Wall time since the last frame; a stall (window dragged) counts as at most 0.25 s.
             const double wall = std::clamp(std::chrono::duration<double>(now - last).count(), 0.0, 0.25);
@@ -144,11 +166,17 @@ int runGui(const GuiOptions& o) {
                 break;
             }
         }
+        std::signal(SIGINT, oldInt);
+        std::signal(SIGTERM, oldTerm);
+        glfwSetDropCallback(window, nullptr);
+        g_dropTarget = nullptr;
         settings.view = app.state().view;
+        settings.recent = app.state().scenario.recent;
         settings.savePath = app.state().painting.savePath;
         settings.speed = app.session().speed();
         glfwGetWindowSize(window, &settings.windowWidth, &settings.windowHeight);
     } catch (...) {
+        g_dropTarget = nullptr;
         ImGui_ImplGlfw_Shutdown();
         ImGui::DestroyContext();
         glfwDestroyWindow(window);

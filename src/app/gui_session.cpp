@@ -33,6 +33,12 @@ coverage::DensityField centredAt(const coverage::DensityField& field, const Vec2
     return out;
 }
 
+void rememberRecent(std::vector<std::string>& recent, const std::string& path) {
+    recent.erase(std::remove(recent.begin(), recent.end(), path), recent.end());
+    recent.insert(recent.begin(), path);
+    if (recent.size() > kMaxRecent) recent.resize(kMaxRecent);
+}
+
 GuiSession::GuiSession(sim::Scenario scenario) : m_base(scenario), m_scenario(std::move(scenario)) {
     sim::validate(m_scenario);
     rebuild();
@@ -147,6 +153,22 @@ std::string GuiSession::apply(const Command& c) {
         m_pressed = false;
         m_centre.reset();
         return {};
+    case Kind::OpenScenario: {
+        if (c.text.empty()) return "open: type a scenario file name first";
+        try {
+            sim::Scenario s = sim::loadScenario(c.text);
+            m_base = s;
+            m_scenario = std::move(s);
+        } catch (const InputError& e) {
+            return std::string("open failed: ") + e.what();
+        } catch (const std::exception& e) {
+            return std::string("open failed: ") + e.what();
+        }
+        m_centre.reset();
+        m_pressed = false;
+        rebuild();
+        return "opened " + c.text;
+    }
     }
     return {};
 }

@@ -55,6 +55,11 @@ GuiSettings loadSettings(const std::filesystem::path& path, bool strict, std::st
         s.speed = j.value("speed", s.speed);
         if (!(s.speed >= 0.05 && s.speed <= 20.0)) throw InputError(path.string(), "speed", "must be between 0.05 and 20");
         s.savePath = j.value("save_path", s.savePath);
+        if (j.contains("recent")) {
+            for (const auto& r : j.at("recent")) {
+                if (s.recent.size() < kMaxRecent) s.recent.push_back(r.get<std::string>());
+            }
+        }
         s.windowWidth = j.value("window_width", s.windowWidth);
         s.windowHeight = j.value("window_height", s.windowHeight);
         if (s.windowWidth < 320 || s.windowWidth > 8192 || s.windowHeight < 240 || s.windowHeight > 8192) {
@@ -86,6 +91,7 @@ bool saveSettings(const std::filesystem::path& path, const GuiSettings& s, std::
     j["hold"] = s.view.hold == HoldMode::UntilNextChord ? "until_next_chord" : "until_released";
     j["speed"] = s.speed;
     j["save_path"] = s.savePath;
+    j["recent"] = s.recent;
     j["window_width"] = s.windowWidth;
     j["window_height"] = s.windowHeight;
     std::error_code ec;

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace swarmpaint::app {
 
@@ -21,6 +22,7 @@ struct GuiSettings {
     std::string savePath = "painting.png";
     int windowWidth = 1280;     // pixels
     int windowHeight = 800;     // pixels
+    std::vector<std::string> recent;   // scenario files, most recent first
 };
 
 struct SettingsPaths {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 
 namespace swarmpaint::app {
 namespace {
@@ -38,8 +39,8 @@ PanelLayout defaultLayout(ImVec2 display) {
 void drawCanvasPanel(PanelContext& ctx, const PanelLayout& layout, const CanvasImages& images) {
     const sim::Simulation& sim = ctx.session.sim();
     const Rect area = sim.scenario().canvas;
-    ImGui::SetNextWindowPos(layout.canvasPos, ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(layout.canvasSize, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos(layout.canvasPos, layout.cond);
+    ImGui::SetNextWindowSize(layout.canvasSize, layout.cond);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(6, 6));
     const bool open = ImGui::Begin("Canvas", nullptr,
                                    ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoCollapse |
@@ -85,10 +86,7 @@ void drawCanvasPanel(PanelContext& ctx, const PanelLayout& layout, const CanvasI
         }
     }
     if (ImGui::IsItemDeactivated()) ctx.push({.kind = Command::Kind::ReleaseCentre});
-    if (ImGui::IsItemHovered()) {
-        const Vec2 m = placement.toMetres(mouse);
-        ImGui::SetTooltip("(%.2f, %.2f) m: click to move the colour densities here", m.x(), m.y());
-    }
+    const bool hovered = ImGui::IsItemHovered() || ImGui::IsItemActive();
 
     ImDrawList& list = *ImGui::GetWindowDrawList();
     if (images.canvas != 0) {
@@ -106,6 +104,17 @@ void drawCanvasPanel(PanelContext& ctx, const PanelLayout& layout, const CanvasI
         list.AddCircle(c, 10.0f, IM_COL32(30, 30, 30, 255), 24, 1.5f);
         list.AddLine({c.x - 16, c.y}, {c.x + 16, c.y}, IM_COL32(30, 30, 30, 255), 1.5f);
         list.AddLine({c.x, c.y - 16}, {c.x, c.y + 16}, IM_COL32(30, 30, 30, 255), 1.5f);
+    }
+    if (hovered) {
+        // The pointer's position in the corner, not in a tooltip over the painting.
+        const Vec2 m = clampTo(area, placement.toMetres(mouse));
+        char text[96];
+        std::snprintf(text, sizeof text, "(%.2f, %.2f) m  %s", m.x(), m.y(),
+                      ImGui::IsItemActive() ? "drag to move the colours" : "click: the colours come here");
+        const ImVec2 textSize = ImGui::CalcTextSize(text);
+        const ImVec2 at{placement.min.x + 6.0f, placement.max.y - textSize.y - 8.0f};
+        list.AddRectFilled({at.x - 4.0f, at.y - 2.0f}, {at.x + textSize.x + 4.0f, at.y + textSize.y + 2.0f}, IM_COL32(0, 0, 0, 150), 3.0f);
+        list.AddText(at, IM_COL32(255, 255, 255, 255), text);
     }
     list.PopClipRect();
     list.AddRect(placement.min, placement.max, IM_COL32(90, 90, 90, 255));

@@ -4,8 +4,8 @@
 namespace swarmpaint::app {
 
 void drawStatusPanel(PanelContext& ctx, const PanelLayout& layout) {
-    ImGui::SetNextWindowPos(layout.statusPos, ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(layout.statusSize, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos(layout.statusPos, layout.cond);
+    ImGui::SetNextWindowSize(layout.statusSize, layout.cond);
     if (!ImGui::Begin("Status", nullptr, ImGuiWindowFlags_NoCollapse)) {
         ImGui::End();
         return;
@@ -23,6 +23,7 @@ void drawStatusPanel(PanelContext& ctx, const PanelLayout& layout) {
     const auto& p = sim.profile();
     if (ctx.stats.fps > 0.0) ImGui::Text("step: coverage %.0f us, physics %.0f us, paint %.0f us", p.coverage * 1e6, p.physics * 1e6, p.paint * 1e6);
     if (!ctx.state.message.empty()) ImGui::TextWrapped("%s", ctx.state.message.c_str());
+    if (ImGui::SmallButton("Reset layout")) ctx.state.resetLayout = true;
     ImGui::End();
 }
 

@@ -32,6 +32,7 @@ struct PanelLayout {
     ImVec2 canvasPos, canvasSize;       // the painting, left, square-ish
     ImVec2 controlsPos, controlsSize;   // the panels, right
     ImVec2 statusPos, statusSize;       // under the panels
+    ImGuiCond cond = ImGuiCond_FirstUseEver;   // ImGuiCond_Always when the user resets the layout
 };
 PanelLayout defaultLayout(ImVec2 display);
 
@@ -41,6 +42,7 @@ struct CanvasImages {
 };
 
 void drawCanvasPanel(PanelContext& ctx, const PanelLayout& layout, const CanvasImages& images);
+void drawScenarioPanel(PanelContext& ctx);
 void drawPaintingPanel(PanelContext& ctx);
 void drawSwarmPanel(PanelContext& ctx);
 void drawOverlaysPanel(PanelContext& ctx);

@@ -246,3 +246,88 @@ TEST(GuiInteraction, PanelsRunWithoutAGpuAndButtonsWork) {
 }
 
 }  // namespace
+
+// Settings and layout paths (a private header of src/app).
+#include "gui_settings.hpp"
+
+#include "swarmpaint/core/error.hpp"
+
+#include <cstdlib>
+#include <fstream>
+
+namespace {
+
+using namespace swarmpaint;
+
+TEST(GuiSettings, XdgFolderAndOverride) {
+    const char* oldXdg = std::getenv("XDG_CONFIG_HOME");
+    const std::string keep = oldXdg ? oldXdg : "";
+    const char* oldHome = std::getenv("HOME");
+    const std::string keepHome = oldHome ? oldHome : "";
+    setenv("XDG_CONFIG_HOME", "/tmp/xdg-test", 1);
+    EXPECT_EQ(app::configDir()->string(), "/tmp/xdg-test/swarmpaint");
+    EXPECT_EQ(app::settingsPaths(std::nullopt)->layout.string(), "/tmp/xdg-test/swarmpaint/imgui.ini");
+    // A relative XDG_CONFIG_HOME is invalid by the spec: fall back to ~/.config.
+    setenv("XDG_CONFIG_HOME", "relative", 1);
+    setenv("HOME", "/home/painter", 1);
+    EXPECT_EQ(app::configDir()->string(), "/home/painter/.config/swarmpaint");
+    const auto over = app::settingsPaths(std::string("/tmp/my.json"));
+    EXPECT_EQ(over->settings.string(), "/tmp/my.json");
+    EXPECT_EQ(over->layout.string(), "/tmp/my.json.imgui.ini");
+    if (oldXdg) setenv("XDG_CONFIG_HOME", keep.c_str(), 1);
+    else unsetenv("XDG_CONFIG_HOME");
+    if (oldHome) setenv("HOME", keepHome.c_str(), 1);
+    else unsetenv("HOME");
+}
+
+TEST(GuiSettings, RoundTripAndBrokenFiles) {
+    const auto dir = swarmpaint::testing::scratchDir("gui-settings");
+    app::GuiSettings s;
+    s.view.overlays.voronoi = {false, true, true};
+    s.view.overlays.heatmap = true;
+    s.view.hold = app::HoldMode::UntilNextChord;
+    s.speed = 2.0;
+    s.recent = {"/a.json", "/b.json"};
+    s.windowWidth = 1400;
+    std::string error;
+    ASSERT_TRUE(app::saveSettings(dir / "sub" / "settings.json", s, &error)) << error;
+    const auto back = app::loadSettings(dir / "sub" / "settings.json", true, nullptr);
+    EXPECT_EQ(back.view.overlays.voronoi, s.view.overlays.voronoi);
+    EXPECT_TRUE(back.view.overlays.heatmap);
+    EXPECT_EQ(back.view.hold, app::HoldMode::UntilNextChord);
+    EXPECT_DOUBLE_EQ(back.speed, 2.0);
+    EXPECT_EQ(back.recent, s.recent);
+    EXPECT_EQ(back.windowWidth, 1400);
+    // Missing: defaults, no fuss.
+    EXPECT_DOUBLE_EQ(app::loadSettings(dir / "none.json", true, nullptr).speed, 1.0);
+    // Broken: an error for --config, a warning otherwise.
+    std::ofstream(dir / "broken.json") << "{\"speed\": ";
+    EXPECT_THROW(app::loadSettings(dir / "broken.json", true, nullptr), InputError);
+    std::string warning;
+    EXPECT_DOUBLE_EQ(app::loadSettings(dir / "broken.json", false, &warning).speed, 1.0);
+    EXPECT_FALSE(warning.empty());
+    std::ofstream(dir / "odd.json") << "{\"hold\": \"forever\"}";
+    EXPECT_THROW(app::loadSettings(dir / "odd.json", true, nullptr), InputError);
+}
+
+TEST(GuiInteraction, DroppedScenariosOpenAndAreRemembered) {
+    app::HeadlessUi ui(shortScenario(), kWidth, kHeight, false);
+    ui.frame(0.0);
+    ui.state().scenario.dropped = {"/no/such/scenario.json"};
+    ui.frame(0.0);
+    EXPECT_NE(ui.state().message.find("open failed"), std::string::npos);
+    EXPECT_EQ(ui.session().sim().equipment().size(), 6u);
+    EXPECT_TRUE(ui.state().scenario.recent.empty());
+    const std::string jump = swarmpaint::testing::sourcePath("shared/jump_scenario.json").string();
+    ui.state().scenario.dropped = {jump};
+    ui.frame(0.0);
+    EXPECT_EQ(ui.session().scenario().sourceFile.empty(), false);
+    ASSERT_EQ(ui.state().scenario.recent.size(), 1u);
+    EXPECT_EQ(ui.state().scenario.recent[0], jump);
+    std::vector<std::string> recent;
+    for (int i = 0; i < 12; ++i) app::rememberRecent(recent, std::to_string(i % 10));
+    EXPECT_EQ(recent.size(), app::kMaxRecent);
+    EXPECT_EQ(recent[0], "1");
+}
+
+}  // namespace

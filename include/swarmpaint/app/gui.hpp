@@ -73,12 +73,24 @@ struct MusicUiState {
     std::vector<Segment> timeline;  // the piece's chords, for the timeline and the chord wheel
 };
 
+// [Scenario panel] which scenario is open, and the ones opened before.
+struct ScenarioState {
+    std::string path;                         // the text field
+    std::vector<std::string> recent;          // most recent first, at most kMaxRecent
+    std::vector<std::string> dropped;         // files dropped on the window, opened next frame
+};
+inline constexpr std::size_t kMaxRecent = 8;
+// Puts `path` first in `recent`, without repeats, at most kMaxRecent long.
+void rememberRecent(std::vector<std::string>& recent, const std::string& path);
+
 struct UiState {
+    ScenarioState scenario;
     PaintingState painting;
     SwarmState swarm;
     ViewState view;
     MusicUiState music;
     std::string message;            // the last notice (saved file, error), shown in the status panel
+    bool resetLayout = false;       // put the windows back where they start, this frame
 };
 
 // A request from a panel, applied by GuiSession::apply between frames.
@@ -98,6 +110,7 @@ struct Command {
         MoveCentre,     // point (metres)
         ReleaseCentre,  // the mouse button went up
         LetGoCentre,    // the densities follow the scenario again
+        OpenScenario,   // text: a scenario file; restarts with it (a bad file gives a notice, nothing changes)
     };
     Kind kind = Kind::SetPaused;
     double value = 0.0;
