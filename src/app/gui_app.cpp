@@ -39,12 +39,16 @@ void GuiApp::updateTextures() {
     } else if (!rects.empty()) {
         m_canvasTexture->uploadRects(canvas, rects);
     }
-    // The heat map: 96 x 96 samples, recomputed when the simulation moved.
-    if (m_state.view.overlays.heatmap && m_heatmapStep != m_session.sim().stepIndex()) {
-        constexpr int kHeatmapSize = 96;
+    // The heat map: 64 x 64 samples (the texture's filtering smooths them),
+    // recomputed every 5 steps (0.05 s at dt = 0.01): densities move slowly,
+    // and sampling every Gaussian costs about a millisecond.
+    const long long step = m_session.sim().stepIndex();
+    if (m_state.view.overlays.heatmap && (m_heatmapStep < 0 || step - m_heatmapStep >= 5 || step < m_heatmapStep ||
+                                          (m_session.heldCentre() && step != m_heatmapStep))) {
+        constexpr int kHeatmapSize = 64;
         m_heatmapTexture->upload(kHeatmapSize, kHeatmapSize,
                                  render::heatmapImage(m_session.sim().densities(), m_session.sim().scenario().canvas, kHeatmapSize));
-        m_heatmapStep = m_session.sim().stepIndex();
+        m_heatmapStep = step;
     }
 }
 

@@ -23,12 +23,12 @@ Vec2 clampTo(const Rect& area, const Vec2& p) {
 PanelLayout defaultLayout(ImVec2 display) {
     PanelLayout l;
     // The canvas takes the full height and at most 62 % of the width; the
-    // panels take the rest (at least 300 px), the status 120 px under them.
+    // panels take the rest (at least 300 px), the status 130 px under them.
     const float side = std::max(300.0f, display.x - std::min(display.y, display.x * 0.62f));
     const float canvasW = std::max(100.0f, display.x - side);
     l.canvasPos = {0, 0};
     l.canvasSize = {canvasW, display.y};
-    const float statusH = 120.0f;
+    const float statusH = 130.0f;
     l.controlsPos = {canvasW, 0};
     l.controlsSize = {display.x - canvasW, std::max(100.0f, display.y - statusH)};
     l.statusPos = {canvasW, l.controlsSize.y};

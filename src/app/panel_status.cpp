@@ -19,11 +19,12 @@ void drawStatusPanel(PanelContext& ctx, const PanelLayout& layout) {
     } else {
         ImGui::Text("%s", ctx.session.paused() ? "paused" : "running");
     }
+    ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - ImGui::CalcTextSize("Reset layout").x - 8.0f);
+    if (ImGui::SmallButton("Reset layout")) ctx.state.resetLayout = true;
     // Timings only when measured: screenshots stay the same from run to run.
     const auto& p = sim.profile();
     if (ctx.stats.fps > 0.0) ImGui::Text("step: coverage %.0f us, physics %.0f us, paint %.0f us", p.coverage * 1e6, p.physics * 1e6, p.paint * 1e6);
     if (!ctx.state.message.empty()) ImGui::TextWrapped("%s", ctx.state.message.c_str());
-    if (ImGui::SmallButton("Reset layout")) ctx.state.resetLayout = true;
     ImGui::End();
 }
 
