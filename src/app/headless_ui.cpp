@@ -63,7 +63,7 @@ void HeadlessUi::frame(double wallSeconds, const InjectedInput& input, const Fra
     io.DisplaySize = ImVec2(static_cast<float>(m_impl->width), static_cast<float>(m_impl->height));
     io.DeltaTime = 1.0f / 60.0f;
     // ImGui 1.86 reads the mouse from these fields (the event API came in 1.87).
-    io.MousePos = input.mouse.x < 0.0f ? ImVec2(-FLT_MAX, -FLT_MAX) : input.mouse;
+    io.MousePos = input.mouse.x < 0.0f ? ImVec2(-FLT_MAX, -FLT_MAX) : ImVec2(input.mouse.x, input.mouse.y);
     io.MouseDown[0] = input.leftDown;
     io.MouseWheel = input.wheel;
     if (m_impl->renderer) m_impl->renderer->newFrame();

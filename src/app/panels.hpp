@@ -10,6 +10,7 @@
 // call them from drawMusicPanel (panel_music.cpp) or GuiApp::drawPanels.
 
 #include "swarmpaint/app/gui.hpp"
+#include "swarmpaint/render/overlays.hpp"
 
 #include <imgui.h>
 
@@ -24,7 +25,10 @@ struct PanelContext {
 
     void push(Command c) { commands.push_back(std::move(c)); }
     // Remembers the last ImGui item's rectangle under `name` (for scripted tests).
-    void record(const std::string& name) { widgets[name] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()}; }
+    void record(const std::string& name) {
+        const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+        widgets[name] = {{a.x, a.y}, {b.x, b.y}};
+    }
 };
 
 // Where the windows go the first time (later: where the user left them, from the ini file).

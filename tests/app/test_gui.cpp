@@ -139,10 +139,10 @@ TEST(GuiSession, PresetsAndSwarmEditsRestart) {
     EXPECT_EQ(s.sim().equipment()[1].letters(), "M");
 }
 
-InjectedInput at(ImVec2 p, bool down) { return {.mouse = p, .leftDown = down}; }
+InjectedInput at(app::ScreenPoint p, bool down) { return {.mouse = p, .leftDown = down}; }
 
 // The canvas widget's point for a position in metres.
-ImVec2 canvasPoint(const HeadlessUi& ui, const Vec2& metres, const Rect& area) {
+app::ScreenPoint canvasPoint(const HeadlessUi& ui, const Vec2& metres, const Rect& area) {
     const auto& r = ui.widgets().at("canvas");
     return {r.min.x + static_cast<float>((metres.x() - area.min.x()) / area.width()) * (r.max.x - r.min.x),
             r.min.y + static_cast<float>((area.max.y() - metres.y()) / area.height()) * (r.max.y - r.min.y)};
@@ -183,7 +183,7 @@ TEST(GuiInteraction, HoldUntilNextChordKeepsTheCentreAfterRelease) {
     HeadlessUi ui(shortScenario(), kWidth, kHeight, false);
     ui.state().view.hold = app::HoldMode::UntilNextChord;
     ui.frame(0.0);
-    const ImVec2 p = ui.widgets().at("canvas").centre();
+    const app::ScreenPoint p = ui.widgets().at("canvas").centre();
     ui.frame(0.0, at(p, false));
     ui.frame(0.0, at(p, true));
     ui.frame(0.0, at(p, false));
@@ -202,7 +202,7 @@ TEST(GuiInteraction, TheLSliderChangesTheTurnRateAtOnce) {
     }
     const auto slider = moved.widgets().at("L");
     // 0.2..10 m on a log scale: 82 % of the way is about 5 m (the grab's padding moves it up a little).
-    const ImVec2 p{slider.min.x + 0.82f * (slider.max.x - slider.min.x), slider.centre().y};
+    const app::ScreenPoint p{slider.min.x + 0.82f * (slider.max.x - slider.min.x), slider.centre().y};
     moved.frame(0.0, at(p, false));
     moved.frame(0.0, at(p, true));
     moved.frame(0.0, at(p, false));
@@ -230,14 +230,14 @@ TEST(GuiInteraction, TheLSliderChangesTheTurnRateAtOnce) {
 TEST(GuiInteraction, PanelsRunWithoutAGpuAndButtonsWork) {
     HeadlessUi ui(shortScenario(), kWidth, kHeight, false);
     ui.frame(0.0);
-    const ImVec2 pause = ui.widgets().at("pause").centre();
+    const app::ScreenPoint pause = ui.widgets().at("pause").centre();
     ui.frame(0.0, at(pause, false));
     ui.frame(0.0, at(pause, true));
     ui.frame(0.0, at(pause, false));
     EXPECT_TRUE(ui.session().paused());
     ui.frame(1.0);
     EXPECT_EQ(ui.session().sim().stepIndex(), 0);
-    const ImVec2 setup = ui.widgets().at("setup 3").centre();
+    const app::ScreenPoint setup = ui.widgets().at("setup 3").centre();
     ui.frame(0.0, at(setup, false));
     ui.frame(0.0, at(setup, true));
     ui.frame(0.0, at(setup, false));

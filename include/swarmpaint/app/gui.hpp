@@ -9,11 +9,9 @@
 // The GLFW window (runGui) and `swarmpaint screenshot` are thin loops over
 // these. ImGui is not thread-safe: everything here runs on the UI thread.
 
-#include "swarmpaint/render/overlays.hpp"
+#include "swarmpaint/render/overlay_options.hpp"
 #include "swarmpaint/sim/scenario.hpp"
 #include "swarmpaint/sim/simulation.hpp"
-
-#include <imgui.h>
 
 #include <map>
 #include <memory>
@@ -197,9 +195,14 @@ SwarmState swarmOf(const sim::Simulation& sim);
 
 // Screen rectangles of named widgets from the last frame ("L", "w",
 // "canvas", "pause", ...): where scripted tests click, through HeadlessUi.
+// Window pixels from the top-left corner (ImGui's ImVec2 stays out of this header).
+struct ScreenPoint {
+    float x = 0.0f;
+    float y = 0.0f;
+};
 struct WidgetRect {
-    ImVec2 min{0, 0}, max{0, 0};
-    ImVec2 centre() const { return {(min.x + max.x) * 0.5f, (min.y + max.y) * 0.5f}; }
+    ScreenPoint min, max;
+    ScreenPoint centre() const { return {(min.x + max.x) * 0.5f, (min.y + max.y) * 0.5f}; }
 };
 using WidgetRects = std::map<std::string, WidgetRect>;
 
@@ -210,7 +213,7 @@ struct FrameStats {
 
 // The input of one frame, injected instead of read from a window.
 struct InjectedInput {
-    ImVec2 mouse{-1.0f, -1.0f};     // pixels from the top-left; negative: outside the window
+    ScreenPoint mouse{-1.0f, -1.0f};  // pixels from the top-left; negative: outside the window
     bool leftDown = false;
     float wheel = 0.0f;
 };

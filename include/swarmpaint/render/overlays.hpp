@@ -5,6 +5,7 @@
 // it needs no shader of its own; the heat map is a small texture.
 
 #include "swarmpaint/coverage/density.hpp"
+#include "swarmpaint/render/overlay_options.hpp"
 #include "swarmpaint/sim/simulation.hpp"
 
 #include <imgui.h>
@@ -27,12 +28,6 @@ struct CanvasPlacement {
     float pixelsPerMetre() const;
 };
 
-struct OverlayOptions {
-    bool robots = true;                          // discs with heading
-    std::array<bool, kPigmentCount> voronoi{};   // cells of each pigment's partition
-    bool centroids = false;                      // C_i^j with a line from the robot
-    bool heatmap = false;                        // the colour densities (drawn by the caller's texture)
-};
 
 // The colour shown for a pigment (ink on paper), sRGB.
 ImU32 pigmentColour(int pigment, int alpha = 255);
