@@ -85,6 +85,12 @@ void GuiApp::frame(double wallSeconds, const FrameStats& stats) {
     ImGui::End();
     drawStatusPanel(ctx, layout);
 
+    // Space pauses and runs, unless a text field has the keyboard.
+    if (!ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false)) {
+        m_state.painting.paused = !m_session.paused();
+        m_commands.push_back({.kind = Command::Kind::SetPaused, .flag = m_state.painting.paused});
+    }
+
     // The hold mode may have changed in the panel: set it before the release is applied.
     m_session.setHoldMode(m_state.view.hold);
     for (const Command& c : m_commands) {

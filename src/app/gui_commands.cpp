@@ -90,11 +90,16 @@ int runGui(const GuiOptions& o) {
         if (!warning.empty()) std::fprintf(stderr, "swarmpaint: warning: %s\n", warning.c_str());
     }
 
-    glfwSetErrorCallback(glfwError);
+    // No callback yet: a failed start is reported in the one error line below.
+    glfwSetErrorCallback(nullptr);
     if (!glfwInit()) {
-        throw InputError(std::string("gui: could not open the display '") + (display ? display : "") +
-                         "'; run it under xvfb-run, or use 'swarmpaint screenshot [SCENARIO] --out ui.png'");
+        const char* why = nullptr;
+        glfwGetError(&why);
+        throw InputError(std::string("gui: could not open the display '") + (display ? display : "") + "' (" +
+                         (why ? why : "unknown reason") +
+                         "); run it under xvfb-run, or use 'swarmpaint screenshot [SCENARIO] --out ui.png'");
     }
+    glfwSetErrorCallback(glfwError);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
