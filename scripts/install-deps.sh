@@ -13,7 +13,7 @@ packages=(
     libbox2d-dev
     libopencv-dev
     libaubio-dev
-    libimgui-dev libstb-dev libglfw3-dev libosmesa6-dev libgl-dev
+    libimgui-dev libstb-dev libglfw3-dev libosmesa6-dev libgl-dev librtaudio-dev
     libpng-dev
     nlohmann-json3-dev
     libgtest-dev libgmock-dev libbenchmark-dev

@@ -51,6 +51,8 @@ target_compile_definitions(swarmpaint_sim PRIVATE
 find_package(glfw3 3.3 REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# Music playback in the window (Debian's librtaudio-dev); no device at run time is fine.
+pkg_check_modules(RTAUDIO REQUIRED IMPORTED_TARGET rtaudio)
 pkg_get_variable(SWARMPAINT_IMGUI_INCLUDEDIR imgui includedir)
 find_path(SWARMPAINT_IMGUI_BACKEND_DIR imgui_impl_opengl3.cpp
     PATHS /usr/share/doc/libimgui-dev/examples/backends /usr/share/doc/imgui/examples/backends
@@ -82,9 +84,9 @@ swarmpaint_add_module(app
     SOURCES app/cli.cpp app/commands.cpp app/analyze_command.cpp app/progress.cpp
             app/gui_session.cpp app/gui_app.cpp app/headless_ui.cpp app/gui_settings.cpp app/gui_commands.cpp
             app/panel_canvas.cpp app/panel_scenario.cpp app/panel_painting.cpp app/panel_swarm.cpp app/panel_overlays.cpp
-            app/panel_music.cpp app/panel_status.cpp
+            app/panel_music.cpp app/panel_status.cpp app/audio_player.cpp
     PUBLIC_DEPS swarmpaint::sim swarmpaint::music swarmpaint::render
-    PRIVATE_DEPS nlohmann_json::nlohmann_json glfw)
+    PRIVATE_DEPS nlohmann_json::nlohmann_json glfw PkgConfig::RTAUDIO)
 
 add_executable(swarmpaint main.cpp)
 target_link_libraries(swarmpaint PRIVATE swarmpaint::app swarmpaint::options)

@@ -77,6 +77,8 @@ Options:
   --setup N|FILE      robots, L and w from the paper's setup N (1-13) or a setup file
   --config FILE       settings file (default: $XDG_CONFIG_HOME/swarmpaint/settings.json,
                       else ~/.config/swarmpaint/settings.json; the layout goes beside it)
+  --music FILE        play an audio file (WAV, FLAC, OGG, MP3, ...); the painting follows its
+                      clock (no sound card: it plays silently, with a notice)
   --bench-frames N    draw N frames as fast as possible, print frames per second, quit
 )";
 
@@ -270,6 +272,8 @@ int guiCommand(const std::vector<std::string>& args) {
             o.setup = w.value();
         } else if (arg == "--config") {
             o.config = w.value();
+        } else if (arg == "--music") {
+            o.music = w.value();
         } else if (arg == "--bench-frames") {
             o.benchFrames = static_cast<int>(parseInteger(arg, w.value(), 1, 1000000));
         } else if (w.isOption()) {

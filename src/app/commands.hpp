@@ -49,6 +49,7 @@ struct GuiOptions {
     std::optional<std::string> scenarioPath;   // default: the bundled demo
     std::optional<std::string> setup;          // number or file
     std::optional<std::string> config;         // settings file instead of the XDG one
+    std::optional<std::string> music;          // an audio file to play from the start
     std::optional<int> benchFrames;            // draw this many frames, print the rate, quit
 };
 

@@ -1,8 +1,14 @@
 #include "gui_app.hpp"
 
+#include "audio_player.hpp"
+#include "swarmpaint/core/error.hpp"
+
+#include <algorithm>
+
 namespace swarmpaint::app {
 
-GuiApp::GuiApp(sim::Scenario scenario, bool gpu) : m_session(std::move(scenario)), m_gpu(gpu) {
+GuiApp::GuiApp(sim::Scenario scenario, bool gpu, bool soundDevice)
+    : m_session(std::move(scenario)), m_gpu(gpu), m_soundDevice(soundDevice) {
     if (m_gpu) {
         m_canvasTexture = std::make_unique<render::CanvasTexture>();
         m_heatmapTexture = std::make_unique<render::RgbaTexture>();
@@ -10,6 +16,57 @@ GuiApp::GuiApp(sim::Scenario scenario, bool gpu) : m_session(std::move(scenario)
     m_state.painting.mode = m_session.scenario().mode;
     m_state.scenario.path = m_session.scenario().sourceFile;
     syncFromSession();
+}
+
+GuiApp::~GuiApp() = default;
+
+bool GuiApp::applyMusicCommand(const Command& c) {
+    using Kind = Command::Kind;
+    switch (c.kind) {
+    case Kind::OpenAudio:
+        if (c.text.empty()) {
+            m_state.message = "open: type an audio file name first";
+            return true;
+        }
+        try {
+            auto player = std::make_unique<AudioPlayer>(c.text, m_soundDevice);
+            m_player = std::move(player);
+            m_lastMusicPosition = 0.0;
+            m_player->play();
+            m_state.message = "playing " + c.text + (m_player->silent() ? " (" + m_player->notice() + ")" : "");
+            rememberRecent(m_state.scenario.recent, c.text);
+        } catch (const std::exception& e) {
+            m_state.message = std::string("open failed: ") + e.what();
+        }
+        return true;
+    case Kind::PlayPause:
+        if (m_player) m_player->playing() ? m_player->pause() : m_player->play();
+        return true;
+    case Kind::SeekMusic:
+        if (m_player) {
+            m_player->seek(c.value);
+            m_lastMusicPosition = m_player->position();
+        }
+        return true;
+    case Kind::RestartMusic:
+        if (m_player) {
+            m_player->seek(0.0);
+            m_lastMusicPosition = 0.0;
+            m_player->play();
+        }
+        return true;
+    default:
+        return false;
+    }
+}
+
+void GuiApp::syncMusic() {
+    MusicUiState& m = m_state.music;
+    m.loaded = m_player != nullptr;
+    m.playing = m_player && m_player->playing();
+    m.positionSeconds = m_player ? m_player->position() : 0.0;
+    m.durationSeconds = m_player ? m_player->duration() : 0.0;
+    m.playerNotice = m_player ? m_player->notice() : std::string();
 }
 
 void GuiApp::syncFromSession() {
@@ -53,7 +110,18 @@ void GuiApp::updateTextures() {
 }
 
 void GuiApp::frame(double wallSeconds, const FrameStats& stats) {
-    m_session.advance(wallSeconds);
+    if (m_player) {
+        // With music open, its clock drives the painting: paused music pauses
+        // the robots, and a seek forward is not caught up (at most a frame's
+        // worth of steps, as for a stall).
+        m_player->tick(wallSeconds);
+        const double position = m_player->position();
+        m_session.advanceBy(std::max(0.0, position - m_lastMusicPosition));
+        m_lastMusicPosition = position;
+    } else {
+        m_session.advance(wallSeconds);
+    }
+    syncMusic();
     syncFromSession();
     updateTextures();
 
@@ -75,16 +143,22 @@ void GuiApp::frame(double wallSeconds, const FrameStats& stats) {
     ImGui::SetNextWindowSize(layout.controlsSize, layout.cond);
     if (ImGui::Begin("Controls", nullptr, ImGuiWindowFlags_NoCollapse)) {
         ImGui::PushItemWidth(-90.0f);
-        drawScenarioPanel(ctx);
+        // The order an artist reaches for them: live parameters and music
+        // first, the swarm editor and the file list lower down.
         drawPaintingPanel(ctx);
-        drawSwarmPanel(ctx);
-        drawOverlaysPanel(ctx);
         drawMusicPanel(ctx);   // HOOK: the music panels
+        drawOverlaysPanel(ctx);
+        drawSwarmPanel(ctx);
+        drawScenarioPanel(ctx);
         ImGui::PopItemWidth();
     }
     ImGui::End();
     drawStatusPanel(ctx, layout);
 
+    if (!m_pendingMusic.empty()) {
+        m_commands.push_back({.kind = Command::Kind::OpenAudio, .text = m_pendingMusic});
+        m_pendingMusic.clear();
+    }
     // Space pauses and runs, unless a text field has the keyboard.
     if (!ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false)) {
         m_state.painting.paused = !m_session.paused();
@@ -94,6 +168,7 @@ void GuiApp::frame(double wallSeconds, const FrameStats& stats) {
     // The hold mode may have changed in the panel: set it before the release is applied.
     m_session.setHoldMode(m_state.view.hold);
     for (const Command& c : m_commands) {
+        if (applyMusicCommand(c)) continue;
         const int before = m_session.generation();
         std::string notice = m_session.apply(c);
         if (!notice.empty()) m_state.message = std::move(notice);
@@ -103,7 +178,10 @@ void GuiApp::frame(double wallSeconds, const FrameStats& stats) {
         }
     }
     // The state ends the frame as the simulation now is (a preset's L, a new swarm).
-    if (!m_commands.empty()) syncFromSession();
+    if (!m_commands.empty()) {
+        syncFromSession();
+        syncMusic();
+    }
 }
 
 }  // namespace swarmpaint::app

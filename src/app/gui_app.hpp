@@ -16,13 +16,21 @@
 
 namespace swarmpaint::app {
 
+class AudioPlayer;
+
 class GuiApp {
 public:
     // gpu: a GL context is current and the GL table loaded (textures are made).
-    GuiApp(sim::Scenario scenario, bool gpu);
+    // soundDevice: music opened in the window plays through the sound card
+    // (false: silently, on the frame clock; tests and screenshots).
+    GuiApp(sim::Scenario scenario, bool gpu, bool soundDevice = false);
+    ~GuiApp();
 
     // Between ImGui::NewFrame and ImGui::Render.
     void frame(double wallSeconds, const FrameStats& stats);
+
+    // Opens `path` as music at the end of the next frame (a bad file gives a notice).
+    void requestMusic(const std::string& path) { m_pendingMusic = path; }
 
     GuiSession& session() { return m_session; }
     UiState& state() { return m_state; }
@@ -31,6 +39,9 @@ public:
 private:
     void syncFromSession();
     void updateTextures();
+    // The music's commands; false when `c` is not one of them.
+    bool applyMusicCommand(const Command& c);
+    void syncMusic();
 
     GuiSession m_session;
     UiState m_state;
@@ -41,6 +52,10 @@ private:
     long long m_heatmapStep = -1;
     WidgetRects m_widgets;
     std::vector<Command> m_commands;
+    bool m_soundDevice = false;
+    std::unique_ptr<AudioPlayer> m_player;
+    double m_lastMusicPosition = 0.0;   // seconds, the music's position at the last frame
+    std::string m_pendingMusic;
 };
 
 }  // namespace swarmpaint::app

@@ -131,10 +131,14 @@ int runGui(const GuiOptions& o) {
     try {
         render::loadGl(&glfwGetProcAddress);
         render::ImGuiRenderer renderer;
-        GuiApp app(std::move(scenario), true);
+        GuiApp app(std::move(scenario), true, /*soundDevice=*/true);
         app.state().view = settings.view;
         app.state().scenario.recent = settings.recent;
         if (o.scenarioPath) rememberRecent(app.state().scenario.recent, std::filesystem::absolute(*o.scenarioPath).string());
+        if (o.music) {
+            app.state().music.audioPath = *o.music;
+            app.requestMusic(*o.music);
+        }
         g_dropTarget = &app.state();
         glfwSetDropCallback(window, onDrop);
         g_stopRequested = 0;

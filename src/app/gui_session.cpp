@@ -169,6 +169,12 @@ std::string GuiSession::apply(const Command& c) {
         rebuild();
         return "opened " + c.text;
     }
+    case Kind::OpenAudio:
+    case Kind::PlayPause:
+    case Kind::SeekMusic:
+    case Kind::RestartMusic:
+        // The music belongs to the window (GuiApp), not to the simulation.
+        return {};
     }
     return {};
 }
@@ -212,10 +218,12 @@ void GuiSession::stepOnce() {
     }
 }
 
-int GuiSession::advance(double wallSeconds) {
-    if (m_paused || !(wallSeconds > 0.0)) return 0;
+int GuiSession::advance(double wallSeconds) { return advanceBy(wallSeconds * m_speed); }
+
+int GuiSession::advanceBy(double simulatedSeconds) {
+    if (m_paused || !(simulatedSeconds > 0.0)) return 0;
     const double dt = m_scenario.dt;
-    m_accumulator += wallSeconds * m_speed;
+    m_accumulator += simulatedSeconds;
     int steps = 0;
     // A small tolerance so 1/60 s frames at dt = 0.01 do not drift by rounding.
     while (m_accumulator + 1e-12 >= dt && steps < m_maxSteps) {

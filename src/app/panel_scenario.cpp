@@ -9,7 +9,11 @@ namespace swarmpaint::app {
 void drawScenarioPanel(PanelContext& ctx) {
     ScenarioState& s = ctx.state.scenario;
     // Drops are opened whether or not the section is open.
-    for (const auto& path : s.dropped) ctx.push({.kind = Command::Kind::OpenScenario, .text = path});
+    // Scenarios are JSON; anything else is taken for music.
+    for (const auto& path : s.dropped) {
+        const bool json = path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
+        ctx.push({.kind = json ? Command::Kind::OpenScenario : Command::Kind::OpenAudio, .text = path});
+    }
     s.dropped.clear();
     if (!ImGui::CollapsingHeader("Scenario")) return;
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 60.0f);
@@ -20,12 +24,13 @@ void drawScenarioPanel(PanelContext& ctx) {
         ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 60.0f);
         if (ImGui::BeginCombo("recent", s.recent.front().c_str())) {
             for (const auto& r : s.recent) {
-                if (ImGui::Selectable(r.c_str())) ctx.push({.kind = Command::Kind::OpenScenario, .text = r});
+                const bool json = r.size() >= 5 && r.compare(r.size() - 5, 5, ".json") == 0;
+                if (ImGui::Selectable(r.c_str())) ctx.push({.kind = json ? Command::Kind::OpenScenario : Command::Kind::OpenAudio, .text = r});
             }
             ImGui::EndCombo();
         }
     }
-    ImGui::TextDisabled("or drop a scenario .json on the window");
+    ImGui::TextDisabled("or drop a scenario .json (or music, see Music) on the window");
 }
 
 }  // namespace swarmpaint::app

@@ -331,3 +331,59 @@ TEST(GuiInteraction, DroppedScenariosOpenAndAreRemembered) {
 }
 
 }  // namespace
+
+#include "swarmpaint/music/audio.hpp"
+
+namespace {
+
+using namespace swarmpaint;
+
+TEST(GuiMusic, TheMusicClockDrivesThePainting) {
+    const auto dir = swarmpaint::testing::scratchDir("gui-music");
+    // Two seconds of a quiet 440 Hz tone.
+    std::vector<float> tone(88200);
+    for (std::size_t i = 0; i < tone.size(); ++i) tone[i] = 0.1f * static_cast<float>(std::sin(2.0 * 3.14159265358979 * 440.0 * double(i) / 44100.0));
+    const std::string wav = (dir / "tone.wav").string();
+    music::writeWav(wav, tone, 44100.0);
+
+    // Tall enough for the Music section to be on screen (a click needs it visible).
+    app::HeadlessUi ui(shortScenario(), kWidth, 1400, false);
+    ui.frame(0.0);
+    ui.state().scenario.dropped = {(dir / "missing.ogg").string()};
+    ui.frame(0.0);
+    EXPECT_NE(ui.state().message.find("open failed"), std::string::npos) << ui.state().message;
+    EXPECT_FALSE(ui.state().music.loaded);
+
+    ui.state().scenario.dropped = {wav};   // a dropped file that is not JSON is music
+    ui.frame(0.0);
+    ASSERT_TRUE(ui.state().music.loaded) << ui.state().message;
+    EXPECT_TRUE(ui.state().music.playing);
+    EXPECT_NEAR(ui.state().music.durationSeconds, 2.0, 1e-9);
+    for (int i = 0; i < 30; ++i) ui.frame(1.0 / 60.0);   // half a second of music
+    EXPECT_NEAR(ui.state().music.positionSeconds, 0.5, 1e-3);
+    EXPECT_NEAR(ui.session().sim().time(), 0.5, 0.011);
+
+    // Paused music holds the robots.
+    const auto play = ui.widgets().at("play music").centre();
+    ui.frame(0.0, {.mouse = play});
+    ui.frame(0.0, {.mouse = play, .leftDown = true});
+    ui.frame(0.0, {.mouse = play});
+    EXPECT_FALSE(ui.state().music.playing);
+    const long long steps = ui.session().sim().stepIndex();
+    for (int i = 0; i < 10; ++i) ui.frame(1.0 / 60.0);
+    EXPECT_EQ(ui.session().sim().stepIndex(), steps);
+
+    // To the end: the music stops, and so does the painting.
+    ui.frame(0.0, {.mouse = play});
+    ui.frame(0.0, {.mouse = play, .leftDown = true});
+    ui.frame(0.0, {.mouse = play});
+    EXPECT_TRUE(ui.state().music.playing);
+    for (int i = 0; i < 120; ++i) ui.frame(1.0 / 60.0);
+    EXPECT_FALSE(ui.state().music.playing);
+    EXPECT_NEAR(ui.state().music.positionSeconds, 2.0, 1e-9);
+    const long long atEnd = ui.session().sim().stepIndex();
+    ui.frame(0.5);
+    EXPECT_EQ(ui.session().sim().stepIndex(), atEnd);
+}
+
+}  // namespace

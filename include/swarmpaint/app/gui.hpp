@@ -69,6 +69,12 @@ struct MusicUiState {
     std::vector<EmotionSwatch> emotions;
     struct Segment { double start = 0.0, end = 0.0; std::string chord; };
     std::vector<Segment> timeline;  // the piece's chords, for the timeline and the chord wheel
+
+    // Playback (GuiApp copies its AudioPlayer's state here every frame).
+    std::string audioPath;          // the text field
+    bool loaded = false;            // a file is open
+    bool playing = false;
+    std::string playerNotice;       // e.g. "no sound device: the music plays silently"
 };
 
 // [Scenario panel] which scenario is open, and the ones opened before.
@@ -109,6 +115,10 @@ struct Command {
         ReleaseCentre,  // the mouse button went up
         LetGoCentre,    // the densities follow the scenario again
         OpenScenario,   // text: a scenario file; restarts with it (a bad file gives a notice, nothing changes)
+        OpenAudio,      // text: an audio file to play; from then on the music's clock drives the painting
+        PlayPause,      // the music
+        SeekMusic,      // value: seconds (the painting never rewinds: it carries on from where it is)
+        RestartMusic,   // back to 0 s and play
     };
     Kind kind = Kind::SetPaused;
     double value = 0.0;
@@ -145,6 +155,8 @@ public:
     // (the rest is dropped, so a slow frame slows the painting instead of
     // freezing the window). Returns the steps taken. Paused: no steps.
     int advance(double wallSeconds);
+    // The same with simulated seconds (no speed factor): the music's clock.
+    int advanceBy(double simulatedSeconds);
     // Steps until sim().time() >= seconds (screenshots).
     void runUntil(double seconds);
     bool paused() const { return m_paused; }
