@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <thread>
 
 namespace swarmpaint::app {
 namespace {
@@ -147,6 +148,14 @@ int runGui(const GuiOptions& o) {
         app.state().painting.savePath = settings.savePath;
         app.session().apply({.kind = Command::Kind::SetSpeed, .value = settings.speed});
 
+        // Without a benchmark the loop is held to the monitor's refresh rate
+        // even where swapping does not wait for it (Xvfb, some drivers), so
+        // an idle window does not take a whole core on a shared machine.
+        int refreshHz = 60;
+        if (GLFWmonitor* monitor = glfwGetPrimaryMonitor()) {
+            if (const GLFWvidmode* mode = glfwGetVideoMode(monitor); mode != nullptr && mode->refreshRate > 0) refreshHz = mode->refreshRate;
+        }
+        const auto framePeriod = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / refreshHz));
         FpsMeter meter;
         auto last = Clock::now();
         const auto benchStart = last;
@@ -167,6 +176,7 @@ int runGui(const GuiOptions& o) {
             glfwGetFramebufferSize(window, &fbWidth, &fbHeight);
             renderer.render(fbWidth, fbHeight);
             glfwSwapBuffers(window);
+            if (!o.benchFrames) std::this_thread::sleep_until(now + framePeriod);
             meter.tick(Clock::now());
             if (o.benchFrames && ++frames >= *o.benchFrames) {
                 const double span = std::chrono::duration<double>(Clock::now() - benchStart).count();
