@@ -4,6 +4,7 @@
 #include "swarmpaint/core/error.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 namespace swarmpaint::app {
 
@@ -23,22 +24,24 @@ GuiApp::~GuiApp() = default;
 bool GuiApp::applyMusicCommand(const Command& c) {
     using Kind = Command::Kind;
     switch (c.kind) {
-    case Kind::OpenAudio:
+    case Kind::OpenAudio: {
         if (c.text.empty()) {
             m_state.message = "open: type an audio file name first";
             return true;
         }
-        try {
-            auto player = std::make_unique<AudioPlayer>(c.text, m_soundDevice);
-            m_player = std::move(player);
-            m_lastMusicPosition = 0.0;
-            m_player->play();
-            m_state.message = "playing " + c.text + (m_player->silent() ? " (" + m_player->notice() + ")" : "");
-            rememberRecent(m_state.scenario.recent, c.text);
-        } catch (const std::exception& e) {
-            m_state.message = std::string("open failed: ") + e.what();
+        if (m_loading.valid()) {
+            m_state.message = "still loading " + m_loadingPath;
+            return true;
         }
+        // Decoding a long file takes seconds: a worker thread does it (it
+        // touches nothing but its own player) and the frame loop picks the
+        // player up when it is ready.
+        m_loadingPath = c.text;
+        const bool device = m_soundDevice;
+        m_loading = std::async(std::launch::async, [path = c.text, device] { return std::make_unique<AudioPlayer>(path, device); });
+        m_state.message = "loading " + c.text;
         return true;
+    }
     case Kind::PlayPause:
         if (m_player) m_player->playing() ? m_player->pause() : m_player->play();
         return true;
@@ -60,9 +63,24 @@ bool GuiApp::applyMusicCommand(const Command& c) {
     }
 }
 
+void GuiApp::pollMusicLoad() {
+    if (!m_loading.valid() || m_loading.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+    try {
+        m_player = m_loading.get();
+        m_lastMusicPosition = 0.0;
+        m_player->play();
+        m_state.message = "playing " + m_loadingPath + (m_player->silent() ? " (" + m_player->notice() + ")" : "");
+        rememberRecent(m_state.scenario.recent, m_loadingPath);
+    } catch (const std::exception& e) {
+        m_state.message = std::string("open failed: ") + e.what();
+    }
+    m_loading = {};
+}
+
 void GuiApp::syncMusic() {
     MusicUiState& m = m_state.music;
     m.loaded = m_player != nullptr;
+    m.loading = m_loading.valid();
     m.playing = m_player && m_player->playing();
     m.positionSeconds = m_player ? m_player->position() : 0.0;
     m.durationSeconds = m_player ? m_player->duration() : 0.0;
@@ -110,6 +128,7 @@ void GuiApp::updateTextures() {
 }
 
 void GuiApp::frame(double wallSeconds, const FrameStats& stats) {
+    pollMusicLoad();
     if (m_player) {
         // With music open, its clock drives the painting: paused music pauses
         // the robots, and a seek forward is not caught up (at most a frame's

@@ -12,6 +12,7 @@
 #include "swarmpaint/app/gui.hpp"
 #include "swarmpaint/render/canvas_texture.hpp"
 
+#include <future>
 #include <memory>
 
 namespace swarmpaint::app {
@@ -42,6 +43,8 @@ private:
     // The music's commands; false when `c` is not one of them.
     bool applyMusicCommand(const Command& c);
     void syncMusic();
+    // Takes over a player whose file finished decoding.
+    void pollMusicLoad();
 
     GuiSession m_session;
     UiState m_state;
@@ -56,6 +59,9 @@ private:
     std::unique_ptr<AudioPlayer> m_player;
     double m_lastMusicPosition = 0.0;   // seconds, the music's position at the last frame
     std::string m_pendingMusic;
+    // A file being decoded on a worker thread, so the window keeps drawing.
+    std::string m_loadingPath;
+    std::future<std::unique_ptr<AudioPlayer>> m_loading;
 };
 
 }  // namespace swarmpaint::app

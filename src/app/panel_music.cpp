@@ -21,6 +21,7 @@ void drawMusicPanel(PanelContext& ctx) {
     ImGui::SameLine();
     if (ImGui::Button("Play##open") || enter) ctx.push({.kind = Command::Kind::OpenAudio, .text = m.audioPath});
     ctx.record("open audio");
+    if (m.loading) ImGui::TextDisabled("decoding ...");
     if (m.loaded) {
         if (ImGui::Button(m.playing ? "Pause##music" : "Play##music", ImVec2(60, 0))) ctx.push({.kind = Command::Kind::PlayPause});
         ctx.record("play music");

@@ -334,6 +334,9 @@ TEST(GuiInteraction, DroppedScenariosOpenAndAreRemembered) {
 
 #include "swarmpaint/music/audio.hpp"
 
+#include <chrono>
+#include <thread>
+
 namespace {
 
 using namespace swarmpaint;
@@ -349,13 +352,20 @@ TEST(GuiMusic, TheMusicClockDrivesThePainting) {
     // Tall enough for the Music section to be on screen (a click needs it visible).
     app::HeadlessUi ui(shortScenario(), kWidth, 1400, false);
     ui.frame(0.0);
+    // Files decode on a worker thread: frames go on until it is done.
+    auto untilLoaded = [&ui] {
+        for (int i = 0; i < 500 && (ui.frame(0.0), ui.state().music.loading); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    };
     ui.state().scenario.dropped = {(dir / "missing.ogg").string()};
     ui.frame(0.0);
+    untilLoaded();
     EXPECT_NE(ui.state().message.find("open failed"), std::string::npos) << ui.state().message;
     EXPECT_FALSE(ui.state().music.loaded);
 
     ui.state().scenario.dropped = {wav};   // a dropped file that is not JSON is music
     ui.frame(0.0);
+    EXPECT_TRUE(ui.state().music.loading || ui.state().music.loaded);
+    untilLoaded();
     ASSERT_TRUE(ui.state().music.loaded) << ui.state().message;
     EXPECT_TRUE(ui.state().music.playing);
     EXPECT_NEAR(ui.state().music.durationSeconds, 2.0, 1e-9);

@@ -73,6 +73,7 @@ struct MusicUiState {
     // Playback (GuiApp copies its AudioPlayer's state here every frame).
     std::string audioPath;          // the text field
     bool loaded = false;            // a file is open
+    bool loading = false;           // a file is being decoded (on a worker thread)
     bool playing = false;
     std::string playerNotice;       // e.g. "no sound device: the music plays silently"
 };
