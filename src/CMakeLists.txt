@@ -1,5 +1,5 @@
 # One static library per module; dependencies point one way:
-#   core <- music <- mapping (to come)  |  core <- coverage, robots, canvas
+#   core <- music <- mapping -> coverage (density types only)  |  core <- coverage, robots, canvas
 #   sim joins coverage, robots and canvas; app <- main
 # (coverage knows nothing of music; canvas knows nothing of coverage.)
 
@@ -24,6 +24,13 @@ swarmpaint_add_module(coverage
             coverage/voronoi.cpp coverage/controller.cpp
     PUBLIC_DEPS swarmpaint::core
     PRIVATE_DEPS CGAL::CGAL)
+
+# Music -> emotions -> Plutchik colours -> Gaussian densities (issue 4).
+swarmpaint_add_module(mapping
+    SOURCES mapping/emotion.cpp mapping/palette.cpp mapping/chord_wheel.cpp mapping/settings.cpp
+            mapping/music_painter.cpp
+    PUBLIC_DEPS swarmpaint::music swarmpaint::coverage
+    PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 swarmpaint_add_module(robots
     SOURCES robots/unicycle.cpp robots/swarm_world.cpp
