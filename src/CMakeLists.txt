@@ -15,7 +15,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(AUBIO REQUIRED IMPORTED_TARGET aubio)
 swarmpaint_add_module(music
     SOURCES music/midi_file.cpp music/chord.cpp music/harmonic_function.cpp music/chroma.cpp music/fft.cpp
-            music/audio.cpp music/beat_tracker.cpp music/chord_decoder.cpp music/key_finder.cpp music/analyzer.cpp
+            music/audio.cpp music/synth.cpp music/beat_tracker.cpp music/chord_decoder.cpp music/key_finder.cpp music/analyzer.cpp
     PUBLIC_DEPS swarmpaint::core
     PRIVATE_DEPS PkgConfig::AUBIO)
 
@@ -50,10 +50,13 @@ target_compile_definitions(swarmpaint_sim PRIVATE
     SWARMPAINT_SOURCE_ASSET_DIR="${SWARMPAINT_SOURCE_ASSET_DIR}"
     SWARMPAINT_INSTALL_ASSET_DIR="${SWARMPAINT_INSTALL_ASSET_DIR}")
 
+# OpenCV (video writer, drawing and labels for videos and contact sheets).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio)
 swarmpaint_add_module(app
     SOURCES app/cli.cpp app/commands.cpp app/analyze_command.cpp app/progress.cpp
-    PUBLIC_DEPS swarmpaint::sim swarmpaint::music
-    PRIVATE_DEPS nlohmann_json::nlohmann_json)
+            app/music_run.cpp app/render_command.cpp app/frames.cpp
+    PUBLIC_DEPS swarmpaint::sim swarmpaint::music swarmpaint::mapping
+    PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_videoio)
 
 add_executable(swarmpaint main.cpp)
 target_link_libraries(swarmpaint PRIVATE swarmpaint::app swarmpaint::options)

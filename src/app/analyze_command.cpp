@@ -18,13 +18,6 @@
 namespace swarmpaint::app {
 namespace {
 
-bool looksLikeMidi(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    char magic[4] = {};
-    in.read(magic, 4);
-    return in.gcount() == 4 && std::string(magic, 4) == "MThd";
-}
-
 nlohmann::json toJson(const music::Analysis& a) {
     nlohmann::json j;
     j["key"] = music::toString(a.globalKey);

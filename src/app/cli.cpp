@@ -4,6 +4,7 @@
 #include "swarmpaint/core/error.hpp"
 #include "swarmpaint/core/version.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include <exception>
 #include <functional>
 #include <map>
+#include <optional>
 
 namespace swarmpaint::app {
 namespace {
@@ -19,13 +21,16 @@ const char* const kUsage = R"(swarmpaint - a simulated robot swarm paints with c
 
 Usage:
   swarmpaint simulate SCENARIO.json [options]   paint a scenario headless into a PNG
+  swarmpaint render MUSIC [options]             paint a piece of music (audio or MIDI) into a PNG
+  swarmpaint gallery MUSIC [options]            the piece painted by each of the 13 setups, side by side
   swarmpaint analyze FILE [options]             chords, key, functions and tempo of audio or MIDI
+  swarmpaint synth MIDI --out FILE.wav          play a MIDI file through the built-in piano synth
   swarmpaint setups                             list the paper's 13 robot setups (Table I)
   swarmpaint help [COMMAND]                     this text, or a command's options
   swarmpaint --version
 
-Run 'swarmpaint help simulate' for the options of simulate.
-A bundled scenario: assets/scenarios/demo.json. Exit codes: 0 ok, 1 internal error, 2 bad input.
+Run 'swarmpaint help COMMAND' for a command's options.
+Bundled music: assets/music/*.mid; a bundled scenario: assets/scenarios/demo.json. Exit codes: 0 ok, 1 internal error, 2 bad input.
 )";
 
 const char* const kSimulateUsage = R"(Usage: swarmpaint simulate SCENARIO.json [options]
@@ -61,6 +66,57 @@ Options:
   --lag SECONDS    the online decoder's delay (default 0.5)
   --quiet          no progress bar
 Without --lab or --json the segments are printed.
+)";
+
+const char* const kRenderUsage = R"(Usage: swarmpaint render MUSIC [options]
+
+Analyses MUSIC (an audio file: WAV, FLAC, OGG, MP3, ...; or a Standard MIDI
+file) and lets the swarm paint it: each chord's harmonic function becomes
+emotions and Plutchik colours at the chord's place on the circle of fifths,
+the tempo sets L. The analysis and the simulation share the music's clock;
+the same input and options give the same picture, bit for bit.
+
+Options:
+  --out FILE          the painting (default: <music name>.png in this folder)
+  --setup N|FILE      robots, L and w from the paper's setup N (1-13, default 9) or a file
+  --seconds S         paint only the first S seconds (default: the whole piece)
+  --L METRES          the user's L, which the tempo scales (default: the setup's)
+  --width W           trail width w in paper units (1/300 of the canvas width)
+  --paint-rate R      optical density laid per second under the brush (default 0.6)
+  --light             light painting: additive LED colour on black
+  --size PIXELS       painting width in pixels (16-8192, default 1024)
+  --random-layout     start the robots at random (seeded) instead of on a line
+  --seed S            seed for the random layout
+  --mapping FILE      mapping settings (JSON; docs/mapping.md lists the fields)
+  --via-audio         MIDI input: play it through the built-in synth and analyse the audio
+  --online            decode chords causally, as for live music
+  --trace FILE        CSV of every robot's pose, command, masses and centroids
+  --trace-every K     write every K-th step to the trace (default 1)
+  --video FILE        a time-lapse of the painting growing, robots shown (.mp4 or .avi)
+  --video-seconds S   length of the time-lapse (default 20)
+  --fps F             frames per second of the time-lapse (default 30)
+  --quiet             no progress bars
+)";
+
+const char* const kGalleryUsage = R"(Usage: swarmpaint gallery MUSIC [options]
+
+Paints MUSIC once with each of the paper's 13 setups (Table I), or the ones
+given, and puts the paintings side by side with their labels, as in the
+paper's setup figure.
+
+Options:
+  --out FILE          the contact sheet (default: gallery.png)
+  --setups LIST       setups to paint, e.g. 1,4,5 or 1-13 (default: all)
+  --tile PIXELS       width of each painting (64-2048, default 320)
+  --columns C         paintings per row (default: about square)
+  --seconds S, --L, --width, --paint-rate, --light, --random-layout, --seed, --mapping,
+  --via-audio, --online, --quiet      as for render
+)";
+
+const char* const kSynthUsage = R"(Usage: swarmpaint synth MIDI --out FILE.wav [--quiet]
+
+Plays a Standard MIDI file through swarmpaint's own additive piano-like
+synthesiser into a mono 16-bit WAV at 44.1 kHz (what --via-audio analyses).
 )";
 
 [[noreturn]] void usageError(const std::string& message) { throw InputError("", "", message); }
@@ -213,6 +269,159 @@ int analyzeCommand(const std::vector<std::string>& args) {
     return runAnalyze(o);
 }
 
+// The options render and gallery share; false when `w` holds another one.
+bool takePaintOption(ArgWalker& w, MusicPaintOptions& o) {
+    const std::string& arg = w.arg();
+    if (arg == "--setup") {
+        o.setup = w.value();
+    } else if (arg == "--seconds") {
+        const double s = parseDouble(arg, w.value());
+        if (s <= 0.0) usageError("--seconds: must be > 0");
+        o.seconds = s;
+    } else if (arg == "--L") {
+        const double L = parseDouble(arg, w.value());
+        if (L <= 0.0) usageError("--L: must be > 0 metres");
+        o.L = L;
+    } else if (arg == "--width") {
+        const double width = parseDouble(arg, w.value());
+        if (width < 0.0) usageError("--width: must be >= 0");
+        o.trailWidth = width;
+    } else if (arg == "--paint-rate") {
+        const double rate = parseDouble(arg, w.value());
+        if (rate < 0.0 || rate > 100.0) usageError("--paint-rate: must be between 0 and 100 per second");
+        o.paintRate = rate;
+    } else if (arg == "--light") {
+        o.light = true;
+    } else if (arg == "--size") {
+        o.widthPx = static_cast<int>(parseInteger(arg, w.value(), 16, 8192));
+    } else if (arg == "--random-layout") {
+        o.randomLayout = true;
+    } else if (arg == "--seed") {
+        o.seed = parseInteger(arg, w.value(), 0, 9007199254740992LL);
+    } else if (arg == "--mapping") {
+        o.mappingFile = w.value();
+    } else if (arg == "--via-audio") {
+        o.viaAudio = true;
+    } else if (arg == "--online") {
+        o.online = true;
+    } else if (arg == "--quiet" || arg == "-q") {
+        o.quiet = true;
+    } else {
+        return false;
+    }
+    return true;
+}
+
+int renderCommand(const std::vector<std::string>& args) {
+    RenderOptions o;
+    std::vector<std::string> positional;
+    ArgWalker w(args, "render");
+    while (w.next()) {
+        const std::string& arg = w.arg();
+        if (arg == "--help" || arg == "-h") {
+            std::fputs(kRenderUsage, stdout);
+            return kExitOk;
+        } else if (takePaintOption(w, o.paint)) {
+        } else if (arg == "--out" || arg == "-o") {
+            o.out = w.value();
+        } else if (arg == "--trace") {
+            o.trace = w.value();
+        } else if (arg == "--trace-every") {
+            o.traceEvery = static_cast<int>(parseInteger(arg, w.value(), 1, 1000000));
+        } else if (arg == "--video") {
+            o.video = w.value();
+        } else if (arg == "--video-seconds") {
+            o.videoSeconds = parseDouble(arg, w.value());
+            if (o.videoSeconds <= 0.0 || o.videoSeconds > 3600.0) usageError("--video-seconds: must be in (0, 3600]");
+        } else if (arg == "--fps") {
+            o.videoFps = parseDouble(arg, w.value());
+            if (o.videoFps < 1.0 || o.videoFps > 120.0) usageError("--fps: must be between 1 and 120");
+        } else if (w.isOption()) {
+            w.unknown();
+        } else {
+            positional.push_back(arg);
+        }
+    }
+    o.paint.musicPath = ArgWalker::single(positional, "render", "MUSIC file");
+    return runRender(o);
+}
+
+// "1,4,5" or "1-13" or a mix: setup numbers in the given order, no repeats.
+std::vector<int> parseSetupList(const std::string& text) {
+    std::vector<int> out;
+    std::size_t i = 0;
+    while (i <= text.size()) {
+        const std::size_t comma = std::min(text.find(',', i), text.size());
+        const std::string item = text.substr(i, comma - i);
+        const std::size_t dash = item.find('-');
+        const long long a = parseInteger("--setups", dash == std::string::npos ? item : item.substr(0, dash), 1, 13);
+        const long long b = dash == std::string::npos ? a : parseInteger("--setups", item.substr(dash + 1), 1, 13);
+        if (b < a) usageError("--setups: a range must go up, got '" + item + "'");
+        for (long long n = a; n <= b; ++n) {
+            if (std::find(out.begin(), out.end(), n) != out.end()) usageError("--setups: setup " + std::to_string(n) + " twice");
+            out.push_back(static_cast<int>(n));
+        }
+        i = comma + 1;
+    }
+    return out;
+}
+
+int galleryCommand(const std::vector<std::string>& args) {
+    GalleryOptions o;
+    std::vector<std::string> positional;
+    ArgWalker w(args, "gallery");
+    while (w.next()) {
+        const std::string& arg = w.arg();
+        if (arg == "--help" || arg == "-h") {
+            std::fputs(kGalleryUsage, stdout);
+            return kExitOk;
+        } else if (arg == "--setup" || arg == "--size") {
+            usageError(arg + ": gallery paints several setups; use --setups LIST and --tile PIXELS");
+        } else if (takePaintOption(w, o.paint)) {
+        } else if (arg == "--out" || arg == "-o") {
+            o.out = w.value();
+        } else if (arg == "--setups") {
+            o.setups = parseSetupList(w.value());
+        } else if (arg == "--tile") {
+            o.tilePx = static_cast<int>(parseInteger(arg, w.value(), 64, 2048));
+        } else if (arg == "--columns") {
+            o.columns = static_cast<int>(parseInteger(arg, w.value(), 1, 13));
+        } else if (w.isOption()) {
+            w.unknown();
+        } else {
+            positional.push_back(arg);
+        }
+    }
+    o.paint.musicPath = ArgWalker::single(positional, "gallery", "MUSIC file");
+    return runGallery(o);
+}
+
+int synthCommand(const std::vector<std::string>& args) {
+    SynthCommandOptions o;
+    std::vector<std::string> positional;
+    std::optional<std::string> out;
+    ArgWalker w(args, "synth");
+    while (w.next()) {
+        const std::string& arg = w.arg();
+        if (arg == "--help" || arg == "-h") {
+            std::fputs(kSynthUsage, stdout);
+            return kExitOk;
+        } else if (arg == "--out" || arg == "-o") {
+            out = w.value();
+        } else if (arg == "--quiet" || arg == "-q") {
+            o.quiet = true;
+        } else if (w.isOption()) {
+            w.unknown();
+        } else {
+            positional.push_back(arg);
+        }
+    }
+    o.midiPath = ArgWalker::single(positional, "synth", "MIDI file");
+    if (!out) usageError("synth: --out FILE.wav is required");
+    o.out = *out;
+    return runSynth(o);
+}
+
 int dispatch(const std::vector<std::string>& args) {
     if (args.empty()) {
         std::fputs(kUsage, stderr);
@@ -232,12 +441,18 @@ int dispatch(const std::vector<std::string>& args) {
         if (rest.empty()) std::fputs(kUsage, stdout);
         else if (rest[0] == "simulate") std::fputs(kSimulateUsage, stdout);
         else if (rest[0] == "analyze") std::fputs(kAnalyzeUsage, stdout);
+        else if (rest[0] == "render") std::fputs(kRenderUsage, stdout);
+        else if (rest[0] == "gallery") std::fputs(kGalleryUsage, stdout);
+        else if (rest[0] == "synth") std::fputs(kSynthUsage, stdout);
         else if (rest[0] == "setups") std::puts("Usage: swarmpaint setups\n\nLists the paper's Table I setups.");
         else usageError("help: no command '" + rest[0] + "'");
         return kExitOk;
     }
     if (cmd == "simulate") return simulateCommand(rest);
     if (cmd == "analyze" || cmd == "analyse") return analyzeCommand(rest);
+    if (cmd == "render") return renderCommand(rest);
+    if (cmd == "gallery") return galleryCommand(rest);
+    if (cmd == "synth") return synthCommand(rest);
     if (cmd == "setups") {
         if (!rest.empty() && (rest[0] == "--help" || rest[0] == "-h")) {
             std::puts("Usage: swarmpaint setups\n\nLists the paper's Table I setups.");

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace swarmpaint::app {
 
@@ -39,5 +40,63 @@ struct AnalyzeOptions {
 };
 
 int runAnalyze(const AnalyzeOptions& options);
+
+// True when the file starts with a MIDI header (MThd).
+bool looksLikeMidi(const std::string& path);
+
+}  // namespace swarmpaint::app
+
+namespace swarmpaint::app {
+
+// Shared by render and gallery: the music and how to paint it.
+struct MusicPaintOptions {
+    std::string musicPath;
+    std::optional<std::string> setup;       // number or file; default kDefaultSetup
+    std::optional<double> seconds;          // default: the whole piece
+    bool light = false;
+    std::optional<int> widthPx;
+    std::optional<long long> seed;
+    bool randomLayout = false;
+    std::optional<double> L;                // the user's L, which tempo scales
+    std::optional<double> trailWidth;
+    std::optional<double> paintRate;        // optical density per second under the brush
+    std::optional<std::string> mappingFile;
+    bool online = false;
+    bool viaAudio = false;
+    bool quiet = false;
+};
+
+// The setup a music painting uses unless told otherwise: the paper's setup 9
+// (6 robots with mixed pigments: purer colours than robots that all carry
+// C, M and Y, whose strokes mix everything into browns and greens).
+inline constexpr int kDefaultSetup = 9;
+
+struct RenderOptions {
+    MusicPaintOptions paint;
+    std::optional<std::string> out;
+    std::optional<std::string> trace;
+    int traceEvery = 1;
+    std::optional<std::string> video;
+    double videoSeconds = 20.0;             // length of the time-lapse, s
+    double videoFps = 30.0;
+};
+
+struct GalleryOptions {
+    MusicPaintOptions paint;
+    std::string out = "gallery.png";
+    std::vector<int> setups;                // empty: all 13
+    int tilePx = 320;
+    int columns = 0;                        // 0: about square
+};
+
+struct SynthCommandOptions {
+    std::string midiPath;
+    std::string out;
+    bool quiet = false;
+};
+
+int runRender(const RenderOptions& options);
+int runGallery(const GalleryOptions& options);
+int runSynth(const SynthCommandOptions& options);
 
 }  // namespace swarmpaint::app

@@ -154,8 +154,12 @@ void MusicPainter::densities(coverage::DensityField& out) const {
     const double turn = m_settings.orbitRadPerSecond * m_time;
     const double s = progress(m_time);
     const Vec2 centre = centreAt(m_time);
+    // Weights are peak heights, as the authors' unnormalised Gaussians (peak
+    // 1): the total mass K of a normalised Gaussian with that peak is
+    // weight * 2 pi sigma^2 (sigma in metres).
+    const double massPerWeight = 2.0 * std::numbers::pi * sigma * sigma;
     auto add = [&](const Term& term, double share) {
-        const double k = share * term.weight * m_settings.weightOf(intensityOf(term.emotion));
+        const double k = share * term.weight * m_settings.weightOf(intensityOf(term.emotion)) * massPerWeight;
         if (k <= 0.0) return;
         const double a = term.slot + turn;
         const Vec2 mean = centre + orbit * Vec2(std::cos(a), std::sin(a));

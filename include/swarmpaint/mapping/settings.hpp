@@ -36,8 +36,11 @@ struct MappingSettings {
     WheelGeometry wheel;
 
     // --- weights K ----------------------------------------------------------
-    // Each emotion's Gaussian has total mass K by intensity (dimensionless;
-    // only ratios matter to the controller). Intense emotions pull harder.
+    // Each emotion's Gaussian has a peak height by intensity, as the authors'
+    // unnormalised Gaussians (peak 1): its total mass is
+    // K = weight * 2 pi sigma^2 (sigma in metres), times the colour's C, M or
+    // Y component in each pigment. The controller's pull u = k sum M (C - x)
+    // grows with K; intense emotions pull harder.
     double intenseWeight = 1.5;
     double basicWeight = 1.0;
     double mildWeight = 0.6;

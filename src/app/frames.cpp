@@ -1,0 +1,82 @@
+#include "frames.hpp"
+
+#include "swarmpaint/core/assert.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarmpaint::app {
+namespace {
+
+cv::Mat asMat(canvas::Image8& image) { return cv::Mat(image.height, image.width, CV_8UC3, image.rgb.data()); }
+
+}  // namespace
+
+canvas::Image8 paintingWithRobots(const sim::Simulation& sim) {
+    canvas::Image8 image = sim.canvas().toImage();
+    cv::Mat mat = asMat(image);   // RGB order: colours below are given as (R, G, B)
+    const auto& spec = sim.canvas().spec();
+    const double pxPerMetre = spec.widthPx / sim.scenario().canvas.width();
+    const int radius = std::max(2, static_cast<int>(std::lround(sim.scenario().robotRadius * pxPerMetre)));
+    const auto& poses = sim.poses();
+    const auto& coverage = sim.coverage();
+    const int shift = 4;   // sub-pixel precision for OpenCV's drawing: 1/16 px
+    const double scale = 1 << shift;
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        const Vec2 p = sim.canvas().toPixels(poses[i].position);
+        Cmy alpha{0.0, 0.0, 0.0};
+        if (i < coverage.size()) alpha = coverage[i].alpha;
+        // The robot's paint as a colour: each pigment takes away its complement.
+        const cv::Scalar fill(255.0 * (1.0 - alpha[0]), 255.0 * (1.0 - alpha[1]), 255.0 * (1.0 - alpha[2]));
+        const cv::Point centre(static_cast<int>(std::lround(p.x() * scale)), static_cast<int>(std::lround(p.y() * scale)));
+        cv::circle(mat, centre, radius << shift, fill, cv::FILLED, cv::LINE_AA, shift);
+        cv::circle(mat, centre, radius << shift, cv::Scalar(30, 30, 30), std::max(1, radius / 5), cv::LINE_AA, shift);
+        // Heading: pixel y grows downwards, the simulation's y upwards.
+        const double h = poses[i].heading;
+        const cv::Point tip(centre.x + static_cast<int>(std::lround(std::cos(h) * radius * scale)),
+                            centre.y - static_cast<int>(std::lround(std::sin(h) * radius * scale)));
+        cv::line(mat, centre, tip, cv::Scalar(30, 30, 30), std::max(1, radius / 5), cv::LINE_AA, shift);
+    }
+    return image;
+}
+
+canvas::Image8 contactSheet(const std::vector<canvas::Image8>& tiles, const std::vector<std::string>& labels,
+                            int columns, const std::string& title) {
+    SP_ASSERT(!tiles.empty() && tiles.size() == labels.size() && columns > 0, "contact sheet needs labelled tiles");
+    const int tw = tiles[0].width;
+    const int th = tiles[0].height;
+    const int gap = std::max(8, tw / 32);
+    const double fontScale = std::max(0.4, tw / 640.0);
+    const int strip = static_cast<int>(std::lround(34 * fontScale));
+    const int titleStrip = title.empty() ? 0 : static_cast<int>(std::lround(48 * fontScale));
+    const int count = static_cast<int>(tiles.size());
+    const int cols = std::min(columns, count);
+    const int rows = (count + cols - 1) / cols;
+    canvas::Image8 sheet;
+    sheet.width = gap + cols * (tw + gap);
+    sheet.height = titleStrip + gap + rows * (th + strip + gap);
+    sheet.rgb.assign(static_cast<std::size_t>(sheet.width) * sheet.height * 3, 255);
+    cv::Mat mat = asMat(sheet);
+    const cv::Scalar ink(40, 40, 40);
+    if (!title.empty()) {
+        cv::putText(mat, title, cv::Point(gap, titleStrip - static_cast<int>(14 * fontScale)), cv::FONT_HERSHEY_SIMPLEX,
+                    1.1 * fontScale, ink, std::max(1, static_cast<int>(2 * fontScale)), cv::LINE_AA);
+    }
+    for (int k = 0; k < count; ++k) {
+        const auto& tile = tiles[static_cast<std::size_t>(k)];
+        SP_ASSERT(tile.width == tw && tile.height == th, "contact sheet tiles differ in size");
+        const int x = gap + (k % cols) * (tw + gap);
+        const int y = titleStrip + gap + (k / cols) * (th + strip + gap);
+        canvas::Image8 copy = tile;
+        asMat(copy).copyTo(mat(cv::Rect(x, y, tw, th)));
+        cv::rectangle(mat, cv::Rect(x - 1, y - 1, tw + 2, th + 2), cv::Scalar(180, 180, 180), 1);
+        cv::putText(mat, labels[static_cast<std::size_t>(k)], cv::Point(x, y + th + strip - static_cast<int>(10 * fontScale)),
+                    cv::FONT_HERSHEY_SIMPLEX, 0.7 * fontScale, ink, std::max(1, static_cast<int>(1.5 * fontScale)),
+                    cv::LINE_AA);
+    }
+    return sheet;
+}
+
+}  // namespace swarmpaint::app

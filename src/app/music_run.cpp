@@ -1,0 +1,98 @@
+#include "swarmpaint/app/music_run.hpp"
+
+#include "commands.hpp"
+
+#include "swarmpaint/core/error.hpp"
+#include "swarmpaint/music/audio.hpp"
+#include "swarmpaint/music/midi_file.hpp"
+#include "swarmpaint/music/synth.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace swarmpaint::app {
+
+bool looksLikeMidi(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    char magic[4] = {};
+    in.read(magic, 4);
+    return in.gcount() == 4 && std::string(magic, 4) == "MThd";
+}
+
+LoadedMusic loadMusic(const std::string& path, const MusicLoadOptions& options,
+                      const std::function<void(double, const char*)>& progress) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "no such file");
+    if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a folder, not a music file");
+    LoadedMusic m;
+    m.path = path;
+    m.title = std::filesystem::path(path).filename().string();
+    music::AnalysisOptions ao;
+    ao.online = options.online;
+    auto report = [&](const char* stage) {
+        return [&progress, stage](double f) {
+            if (progress) progress(f, stage);
+        };
+    };
+    if (looksLikeMidi(path)) {
+        const music::MidiFile midi = music::readMidiFile(path);
+        if (midi.notes.empty()) throw InputError(path, "", "the MIDI file has no notes");
+        if (options.viaAudio) {
+            m.audio = music::synthesize(midi, {}, report("synthesising"));
+            m.analysis = music::analyseAudio(m.audio, ao, report("analysing"));
+        } else {
+            m.fromMidi = true;
+            m.analysis = music::analyseMidi(midi, ao);
+        }
+    } else {
+        m.audio = music::readAudioFile(path, report("reading"));
+        m.analysis = music::analyseAudio(m.audio, ao, report("analysing"));
+    }
+    if (!options.keepAudio) {
+        m.audio.clear();
+        m.audio.shrink_to_fit();
+    }
+    return m;
+}
+
+MusicRun::MusicRun(const sim::Scenario& scenario, const mapping::MusicPainter& painter)
+    : m_sim(scenario), m_painter(painter), m_userL(scenario.L) {}
+
+void MusicRun::setUserL(double metres) {
+    if (metres > 0.0) m_userL = metres;
+}
+
+void MusicRun::step() {
+    m_painter.update(m_sim.time());
+    m_painter.densities(m_field);
+    m_sim.setDensities(m_field);
+    m_sim.setL(m_painter.effectiveL(m_userL));
+    m_sim.step();
+}
+
+void MusicRun::runUntil(double seconds) {
+    const double dt = m_sim.scenario().dt;
+    while (m_sim.time() < seconds - 1e-9 * dt) step();
+}
+
+canvas::PngText musicRunMetadata(const MusicRun& run, const LoadedMusic& music) {
+    canvas::PngText text = sim::runMetadata(run.simulation());
+    auto num = [](double x) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.6g", x);
+        return std::string(buf);
+    };
+    for (auto& [key, value] : text) {
+        if (key == "Title") value = music.title;
+        if (key == "swarmpaint:L_m") key = "swarmpaint:L_m_last";   // tempo-scaled: the value at the end
+    }
+    text.emplace_back("swarmpaint:music", music.path);
+    text.emplace_back("swarmpaint:music_path", music.fromMidi ? "midi" : "audio");
+    text.emplace_back("swarmpaint:key", music::toString(music.analysis.globalKey));
+    text.emplace_back("swarmpaint:tempo_bpm", num(music.analysis.tempoBpm));
+    text.emplace_back("swarmpaint:user_L_m", num(run.userL()));
+    return text;
+}
+
+}  // namespace swarmpaint::app

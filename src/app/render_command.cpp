@@ -1,0 +1,264 @@
+// swarmpaint render / gallery / synth: music in, paintings (and videos) out.
+#include "commands.hpp"
+#include "frames.hpp"
+
+#include "swarmpaint/app/music_run.hpp"
+#include "swarmpaint/app/progress.hpp"
+#include "swarmpaint/core/error.hpp"
+#include "swarmpaint/mapping/palette.hpp"
+#include "swarmpaint/music/audio.hpp"
+#include "swarmpaint/music/midi_file.hpp"
+#include "swarmpaint/music/synth.hpp"
+#include "swarmpaint/sim/assets.hpp"
+#include "swarmpaint/sim/trace.hpp"
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <unistd.h>
+
+namespace swarmpaint::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+void requireFolderOf(const std::string& path) {
+    const auto dir = std::filesystem::absolute(path).parent_path();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) {
+        throw InputError(path, "", "the folder " + dir.string() + " does not exist");
+    }
+}
+
+LoadedMusic loadWithProgress(const MusicPaintOptions& o) {
+    MusicLoadOptions lo;
+    lo.online = o.online;
+    lo.viaAudio = o.viaAudio;
+    std::unique_ptr<ProgressBar> bar;
+    std::string stage;
+    LoadedMusic m = loadMusic(o.musicPath, lo, [&](double f, const char* s) {
+        if (o.quiet) return;
+        if (stage != s) {
+            if (bar) bar->finish();
+            stage = s;
+            bar = std::make_unique<ProgressBar>(stage, 1.0, true);
+        }
+        bar->update(f);
+    });
+    if (bar) bar->finish();
+    if (m.analysis.duration <= 0.0) throw InputError(o.musicPath, "", "the music is empty (0 s)");
+    return m;
+}
+
+// The scenario of a music painting: the default 20 m canvas, the setup's
+// robots on the authors' starting line (or at random), no keyframes (the
+// music gives the densities).
+sim::Scenario musicScenario(const MusicPaintOptions& o, const LoadedMusic& m, const std::string& setupArg) {
+    sim::Scenario s;
+    s.name = std::filesystem::path(m.path).stem().string();
+    s.description = "painted from " + m.title;
+    s.sourceFile = m.path;
+    if (o.seed) s.seed = static_cast<std::uint64_t>(*o.seed);
+    if (o.widthPx) s.canvasWidthPx = *o.widthPx;
+    if (o.light) s.mode = canvas::Mode::Light;
+    s.layout = o.randomLayout ? sim::Layout::Random : sim::Layout::Line;
+    sim::applySetup(s, sim::loadSetupArgument(setupArg));
+    if (o.L) s.L = *o.L;
+    if (o.trailWidth) s.trailWidth = *o.trailWidth;
+    if (o.paintRate) s.paintRate = *o.paintRate;
+    s.duration = o.seconds ? *o.seconds : m.analysis.duration;
+    sim::validate(s);
+    return s;
+}
+
+mapping::MusicPainter makePainter(const MusicPaintOptions& o, const LoadedMusic& m, const sim::Scenario& s) {
+    const mapping::MappingSettings settings =
+        o.mappingFile ? mapping::loadMappingSettings(*o.mappingFile) : mapping::MappingSettings{};
+    mapping::MusicPainter painter(settings, mapping::loadPalette(sim::assetPath("palettes/plutchik.json").string()),
+                                  s.canvas);
+    painter.setMusic(m.analysis);
+    return painter;
+}
+
+// A time-lapse written through OpenCV into a temporary file beside the
+// target, renamed into place when complete.
+class VideoOut {
+public:
+    VideoOut(const std::string& path, double fps, int width, int height) : m_path(path) {
+        const auto p = std::filesystem::absolute(path);
+        m_temp = (p.parent_path() / ("." + p.stem().string() + ".tmp-" + std::to_string(::getpid()) +
+                                     p.extension().string()))
+                     .string();
+        const std::string ext = p.extension().string();
+        const int fourcc = ext == ".avi" ? cv::VideoWriter::fourcc('M', 'J', 'P', 'G')
+                                         : cv::VideoWriter::fourcc('m', 'p', '4', 'v');
+        // Even sizes: most encoders need them.
+        m_size = cv::Size(width & ~1, height & ~1);
+        m_writer.open(m_temp, fourcc, fps, m_size);
+        if (!m_writer.isOpened()) {
+            throw InputError(path, "", "cannot write a video here (OpenCV found no encoder for '" + ext +
+                                           "'; use .mp4 or .avi)");
+        }
+    }
+    ~VideoOut() {
+        if (m_writer.isOpened()) m_writer.release();
+        if (!m_done) std::filesystem::remove(m_temp, m_ec);
+    }
+    void add(const canvas::Image8& rgb) {
+        cv::Mat in(rgb.height, rgb.width, CV_8UC3, const_cast<std::uint8_t*>(rgb.rgb.data()));
+        cv::cvtColor(in(cv::Rect(0, 0, m_size.width, m_size.height)), m_bgr, cv::COLOR_RGB2BGR);
+        m_writer.write(m_bgr);
+        ++m_frames;
+    }
+    void commit() {
+        m_writer.release();
+        std::filesystem::rename(m_temp, m_path, m_ec);
+        if (m_ec) throw InputError(m_path, "", "cannot move the finished video into place: " + m_ec.message());
+        m_done = true;
+    }
+    int frames() const { return m_frames; }
+
+private:
+    std::string m_path, m_temp;
+    cv::VideoWriter m_writer;
+    cv::Size m_size;
+    cv::Mat m_bgr;
+    int m_frames = 0;
+    bool m_done = false;
+    std::error_code m_ec;
+};
+
+}  // namespace
+
+int runRender(const RenderOptions& o) {
+    const std::string setupArg = o.paint.setup ? *o.paint.setup : std::to_string(kDefaultSetup);
+    // Check everything cheap before the long analysis.
+    if (o.paint.mappingFile) mapping::loadMappingSettings(*o.paint.mappingFile);
+    sim::loadSetupArgument(setupArg);
+    const std::string out =
+        o.out ? *o.out : std::filesystem::path(o.paint.musicPath).stem().string() + ".png";
+    requireFolderOf(out);
+    if (o.trace) requireFolderOf(*o.trace);
+    if (o.video) requireFolderOf(*o.video);
+
+    const auto start = Clock::now();
+    const LoadedMusic music = loadWithProgress(o.paint);
+    const sim::Scenario scenario = musicScenario(o.paint, music, setupArg);
+    MusicRun run(scenario, makePainter(o.paint, music, scenario));
+    const auto analysed = Clock::now();
+
+    std::unique_ptr<sim::TraceWriter> trace;
+    if (o.trace) trace = std::make_unique<sim::TraceWriter>(*o.trace);
+    std::unique_ptr<VideoOut> video;
+    const auto& spec = run.simulation().canvas().spec();
+    long long framesWanted = 0;
+    if (o.video) {
+        video = std::make_unique<VideoOut>(*o.video, o.videoFps, spec.widthPx, spec.heightPx);
+        framesWanted = std::max<long long>(2, std::llround(o.videoSeconds * o.videoFps));
+    }
+
+    const auto steps = static_cast<long long>(std::ceil(scenario.duration / scenario.dt - 1e-9));
+    ProgressBar bar("painting", scenario.duration, !o.paint.quiet);
+    long long nextFrame = 0;
+    for (long long k = 0; k < steps; ++k) {
+        run.step();
+        if (trace && k % o.traceEvery == 0) trace->write(run.simulation());
+        // Frame f shows the painting after step round(f * steps / (frames - 1)).
+        while (video && nextFrame < framesWanted && (k + 1) * (framesWanted - 1) >= nextFrame * steps) {
+            video->add(paintingWithRobots(run.simulation()));
+            ++nextFrame;
+        }
+        if ((k & 63) == 0) bar.update(run.time());
+    }
+    bar.finish();
+    const double paintWall = std::chrono::duration<double>(Clock::now() - analysed).count();
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+
+    canvas::writePng(out, run.simulation().canvas().toImage(), musicRunMetadata(run, music));
+    if (trace) trace->commit();
+    if (video) video->commit();
+    std::printf("%s: %s, %.0f BPM, %zu chord changes\n", music.title.c_str(),
+                music::toString(music.analysis.globalKey).c_str(), music.analysis.tempoBpm,
+                run.painter().events().size());
+    std::printf("wrote %s (%dx%d px, %zu robots, %.1f s of music painted in %.2f s, %.0fx real time; %.2f s in all)\n",
+                std::filesystem::absolute(out).c_str(), spec.widthPx, spec.heightPx, scenario.robots.size(),
+                run.time(), paintWall, paintWall > 0.0 ? run.time() / paintWall : 0.0, wall);
+    if (o.trace) std::printf("wrote %s\n", std::filesystem::absolute(*o.trace).c_str());
+    if (video) {
+        std::printf("wrote %s (%d frames, %.1f s at %.0f fps)\n", std::filesystem::absolute(*o.video).c_str(),
+                    video->frames(), video->frames() / o.videoFps, o.videoFps);
+    }
+    return 0;
+}
+
+int runGallery(const GalleryOptions& o) {
+    std::vector<int> setups = o.setups;
+    if (setups.empty()) {
+        for (int n = 1; n <= 13; ++n) setups.push_back(n);
+    }
+    for (const int n : setups) sim::loadSetup(n);   // fail early on a bad number
+    if (o.paint.mappingFile) mapping::loadMappingSettings(*o.paint.mappingFile);
+    requireFolderOf(o.out);
+
+    const LoadedMusic music = loadWithProgress(o.paint);
+    MusicPaintOptions paint = o.paint;
+    paint.widthPx = o.tilePx;
+    std::vector<canvas::Image8> tiles;
+    std::vector<std::string> labels;
+    double total = 0.0;
+    {
+        const sim::Scenario probe = musicScenario(paint, music, std::to_string(setups[0]));
+        total = probe.duration * static_cast<double>(setups.size());
+    }
+    ProgressBar bar("painting", total, !o.paint.quiet);
+    double done = 0.0;
+    for (const int n : setups) {
+        const sim::Scenario scenario = musicScenario(paint, music, std::to_string(n));
+        MusicRun run(scenario, makePainter(paint, music, scenario));
+        const auto steps = static_cast<long long>(std::ceil(scenario.duration / scenario.dt - 1e-9));
+        for (long long k = 0; k < steps; ++k) {
+            run.step();
+            if ((k & 255) == 0) bar.update(done + run.time());
+        }
+        done += run.time();
+        tiles.push_back(run.simulation().canvas().toImage());
+        char label[96];
+        std::snprintf(label, sizeof label, "Setup %d: N=%zu L=%g w=%g", n, scenario.robots.size(),
+                      o.paint.L ? *o.paint.L : sim::loadSetup(n).L, scenario.trailWidth);
+        labels.emplace_back(label);
+    }
+    bar.finish();
+    int columns = o.columns;
+    if (columns <= 0) columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(tiles.size()))));
+    const std::string title = music.title + "  (" + music::toString(music.analysis.globalKey) + ", " +
+                              std::to_string(static_cast<int>(std::lround(music.analysis.tempoBpm))) + " BPM)";
+    canvas::writePng(o.out, contactSheet(tiles, labels, columns, title),
+                     {{"Software", "swarmpaint"}, {"Title", "gallery of " + music.title}, {"swarmpaint:music", music.path}});
+    std::printf("wrote %s (%zu setups)\n", std::filesystem::absolute(o.out).c_str(), tiles.size());
+    return 0;
+}
+
+int runSynth(const SynthCommandOptions& o) {
+    requireFolderOf(o.out);
+    if (!looksLikeMidi(o.midiPath)) {
+        std::error_code ec;
+        if (!std::filesystem::exists(o.midiPath, ec)) throw InputError(o.midiPath, "", "no such file");
+        throw InputError(o.midiPath, "", "not a MIDI file (no MThd header)");
+    }
+    const music::MidiFile midi = music::readMidiFile(o.midiPath);
+    if (midi.notes.empty()) throw InputError(o.midiPath, "", "the MIDI file has no notes");
+    ProgressBar bar("synthesising", 1.0, !o.quiet);
+    const auto audio = music::synthesize(midi, {}, [&](double f) { bar.update(f); });
+    bar.finish();
+    music::writeWav(o.out, audio, music::kAnalysisRate);
+    std::printf("wrote %s (%.1f s, mono, %.0f Hz)\n", std::filesystem::absolute(o.out).c_str(),
+                static_cast<double>(audio.size()) / music::kAnalysisRate, music::kAnalysisRate);
+    return 0;
+}
+
+}  // namespace swarmpaint::app
