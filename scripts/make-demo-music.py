@@ -150,7 +150,8 @@ LAMENT = [
 ]
 
 # D major, quick: I V/V V I | IV I6/4 V7 I | vi V/vi vi I+ | IV IV(add6) V7 I |
-# V7/IV IV ii V7 | I V7 I (major tonic, secondary dominants, augmented, added sixth).
+# V7/IV IV ii V7 | I V7 I (major tonic, secondary dominants, augmented, added sixth);
+# played twice.
 DANCE = [
     (2, "D3", "F#4 A4 D5"), (2, "E3", "G#4 B4 D5"), (2, "A2", "E4 A4 C#5"), (2, "D3", "F#4 A4 D5"),
     (2, "G2", "G4 B4 D5"), (2, "A2", "F#4 A4 D5"), (2, "A2", "E4 G4 C#5"), (2, "D3", "F#4 A4 D5"),
@@ -169,7 +170,7 @@ def main():
                "J. S. Bach: Prelude in C major, BWV 846")
     write_midi(os.path.join(out, "lament-a-minor.mid"), chordal(LAMENT, 3, "broken", 58), [(0, 52.0)], 3, 4, 0,
                True, "swarmpaint: Lament in A minor")
-    write_midi(os.path.join(out, "dance-d-major.mid"), chordal(DANCE, 2, "broken", 74), [(0, 152.0)], 2, 4, 2,
+    write_midi(os.path.join(out, "dance-d-major.mid"), chordal(DANCE + DANCE, 2, "broken", 74), [(0, 152.0)], 2, 4, 2,
                False, "swarmpaint: Dance in D major")
     for f in sorted(os.listdir(out)):
         if f.endswith(".mid"):

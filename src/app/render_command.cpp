@@ -85,6 +85,14 @@ mapping::MusicPainter makePainter(const MusicPaintOptions& o, const LoadedMusic&
     return painter;
 }
 
+// The containers OpenCV's FFmpeg writer takes with the codecs we ask for.
+void checkVideoName(const std::string& path) {
+    const std::string ext = std::filesystem::path(path).extension().string();
+    if (ext != ".mp4" && ext != ".avi") {
+        throw InputError(path, "", "videos are written as .mp4 (MPEG-4) or .avi (Motion JPEG), not '" + ext + "'");
+    }
+}
+
 // A time-lapse written through OpenCV into a temporary file beside the
 // target, renamed into place when complete.
 class VideoOut {
@@ -95,14 +103,15 @@ public:
                                      p.extension().string()))
                      .string();
         const std::string ext = p.extension().string();
+        checkVideoName(path);
         const int fourcc = ext == ".avi" ? cv::VideoWriter::fourcc('M', 'J', 'P', 'G')
                                          : cv::VideoWriter::fourcc('m', 'p', '4', 'v');
         // Even sizes: most encoders need them.
         m_size = cv::Size(width & ~1, height & ~1);
-        m_writer.open(m_temp, fourcc, fps, m_size);
+        // FFmpeg directly: OpenCV's other backends print warnings of their own.
+        m_writer.open(m_temp, cv::CAP_FFMPEG, fourcc, fps, m_size);
         if (!m_writer.isOpened()) {
-            throw InputError(path, "", "cannot write a video here (OpenCV found no encoder for '" + ext +
-                                           "'; use .mp4 or .avi)");
+            throw InputError(path, "", "cannot write the video (OpenCV's FFmpeg writer refused '" + ext + "')");
         }
     }
     ~VideoOut() {
@@ -144,7 +153,10 @@ int runRender(const RenderOptions& o) {
         o.out ? *o.out : std::filesystem::path(o.paint.musicPath).stem().string() + ".png";
     requireFolderOf(out);
     if (o.trace) requireFolderOf(*o.trace);
-    if (o.video) requireFolderOf(*o.video);
+    if (o.video) {
+        requireFolderOf(*o.video);
+        checkVideoName(*o.video);
+    }
 
     const auto start = Clock::now();
     const LoadedMusic music = loadWithProgress(o.paint);

@@ -196,3 +196,140 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 }  // namespace
+
+// ------------------------------------------------------------ render, gallery, synth
+
+namespace {
+
+// I IV V7 I in C major, one chord every 1.5 s, block chords over a bass.
+void writeProgression(const fs::path& path, double seconds) {
+    swarmpaint::music::MidiFile m;
+    m.tempos.push_back({0.0, 0, 500000.0});   // 120 BPM
+    const std::vector<std::vector<int>> chords = {{48, 60, 64, 67}, {41, 60, 65, 69}, {43, 59, 62, 65, 67}, {48, 60, 64, 67}};
+    double t = 0.0;
+    for (int k = 0; t < seconds; ++k) {
+        for (int p : chords[static_cast<std::size_t>(k) % chords.size()]) m.notes.push_back({t, t + 1.45, p, 80, 0, 0});
+        t += 1.5;
+    }
+    m.duration = t;
+    swarmpaint::music::writeMidiFile(path.string(), m);
+}
+
+}  // namespace
+
+TEST(CliRender, PaintsMidiRepeatablyWithTheMusicInTheMetadata) {
+    const auto dir = swarmpaint::testing::scratchDir("cli-render");
+    writeProgression(dir / "prog.mid", 12.0);
+    const Result a = run("render prog.mid --seconds 6 --size 128 --out a.png --quiet", dir);
+    ASSERT_EQ(a.code, 0) << a.err;
+    EXPECT_NE(a.out.find("C major"), std::string::npos) << a.out;
+    const Result b = run("render prog.mid --seconds 6 --size 128 --out b.png --quiet", dir);
+    ASSERT_EQ(b.code, 0) << b.err;
+    EXPECT_EQ(slurp(dir / "a.png"), slurp(dir / "b.png"));
+    swarmpaint::canvas::PngText text;
+    const auto image = swarmpaint::canvas::readPng((dir / "a.png").string(), &text);
+    EXPECT_EQ(image.width, 128);
+    bool key = false, setup = false;
+    for (const auto& [k, v] : text) {
+        if (k == "swarmpaint:key") key = v == "C major";
+        if (k == "swarmpaint:setup") setup = v == "9";
+    }
+    EXPECT_TRUE(key);
+    EXPECT_TRUE(setup);
+    // Something was painted.
+    int painted = 0;
+    for (std::size_t i = 0; i < image.rgb.size(); ++i) painted += image.rgb[i] < 240;
+    EXPECT_GT(painted, 100);
+    // A different setup paints differently.
+    const Result c = run("render prog.mid --seconds 6 --size 128 --setup 1 --out c.png --quiet", dir);
+    ASSERT_EQ(c.code, 0) << c.err;
+    EXPECT_NE(slurp(dir / "a.png"), slurp(dir / "c.png"));
+}
+
+TEST(CliRender, ThroughTheSynthWithAVideoAndATrace) {
+    const auto dir = swarmpaint::testing::scratchDir("cli-render-audio");
+    writeProgression(dir / "prog.mid", 6.0);
+    const Result r = run("render prog.mid --via-audio --size 96 --out p.png --video p.mp4 --video-seconds 1 --fps 10 "
+                         "--trace t.csv --trace-every 50 --quiet",
+                         dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("10 frames"), std::string::npos) << r.out;
+    const std::string mp4 = slurp(dir / "p.mp4");
+    ASSERT_GT(mp4.size(), 1000u);
+    EXPECT_EQ(mp4.substr(4, 4), "ftyp");   // an MP4 container
+    const std::string trace = slurp(dir / "t.csv");
+    EXPECT_EQ(trace.rfind("t,robot,x,y,", 0), 0u);
+    // No temporary files left behind.
+    for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+TEST(CliRender, GalleryPutsTheSetupsSideBySide) {
+    const auto dir = swarmpaint::testing::scratchDir("cli-gallery");
+    writeProgression(dir / "prog.mid", 4.0);
+    const Result r = run("gallery prog.mid --setups 1,8-9 --tile 64 --seconds 2 --out g.png --quiet", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("3 setups"), std::string::npos);
+    const auto sheet = swarmpaint::canvas::readPng((dir / "g.png").string());
+    EXPECT_GT(sheet.width, 2 * 64);    // two columns (about square) of 64 px tiles
+    EXPECT_GT(sheet.height, 2 * 64);   // two rows
+}
+
+TEST(CliRender, SynthWritesTheMidiAsAudio) {
+    const auto dir = swarmpaint::testing::scratchDir("cli-synth");
+    writeProgression(dir / "prog.mid", 3.0);
+    const Result r = run("synth prog.mid --out s.wav --quiet", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto audio = swarmpaint::music::readAudioFile((dir / "s.wav").string());
+    // 3 s of notes plus the last release (about 1.4 s).
+    EXPECT_GT(audio.size(), static_cast<std::size_t>(3.0 * 44100));
+    EXPECT_LT(audio.size(), static_cast<std::size_t>(5.0 * 44100));
+    float peak = 0.0f;
+    for (float x : audio) peak = std::max(peak, std::fabs(x));
+    EXPECT_NEAR(peak, 0.8f, 0.01f);
+}
+
+TEST(CliRender, BadInputIsOneLineAndExitTwoWithNothingWritten) {
+    const auto dir = swarmpaint::testing::scratchDir("cli-render-bad");
+    writeProgression(dir / "prog.mid", 3.0);
+    { std::ofstream(dir / "notes.txt") << "not music at all\n"; }
+    { std::ofstream(dir / "bad-mapping.json") << "{\"sigma\": -2}\n"; }
+    struct Case {
+        const char* args;
+        const char* says;
+    };
+    const Case cases[] = {
+        {"render missing.mid --out x.png", "missing.mid: no such file"},
+        {"render notes.txt --out x.png", "notes.txt"},
+        {"render prog.mid --setup 14 --out x.png", "setup"},
+        {"render prog.mid --out no/such/dir/x.png", "does not exist"},
+        {"render prog.mid --mapping bad-mapping.json --out x.png", "bad-mapping.json: sigma"},
+        {"render prog.mid --video x.webm --out x.png", "written as .mp4"},
+        {"render prog.mid --fps 0 --out x.png", "--fps"},
+        {"render", "missing MUSIC file"},
+        {"gallery prog.mid --setups 0 --out x.png", "--setups"},
+        {"gallery prog.mid --setups 3-1 --out x.png", "range"},
+        {"gallery prog.mid --setup 3 --out x.png", "--setups"},
+        {"synth notes.txt --out x.wav", "not a MIDI file"},
+        {"synth prog.mid", "--out"},
+        {"render prog.mid --frobnicate", "unknown option"},
+    };
+    for (const Case& c : cases) {
+        const Result r = run(std::string(c.args) + " --quiet", dir);
+        EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
+        EXPECT_NE(r.err.find(c.says), std::string::npos) << c.args << "\n" << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << "\n" << r.err;
+        EXPECT_FALSE(fs::exists(dir / "x.png")) << c.args;
+        EXPECT_FALSE(fs::exists(dir / "x.wav")) << c.args;
+    }
+}
+
+TEST(CliRender, HelpNamesEveryOption) {
+    const auto dir = swarmpaint::testing::scratchDir("cli-render-help");
+    const Result r = run("help render", dir);
+    ASSERT_EQ(r.code, 0);
+    for (const char* option : {"--setup", "--out", "--trace", "--light", "--seconds", "--seed", "--video", "--via-audio"}) {
+        EXPECT_NE(r.out.find(option), std::string::npos) << option;
+    }
+    EXPECT_EQ(run("gallery --help", dir).code, 0);
+    EXPECT_EQ(run("synth --help", dir).code, 0);
+}

@@ -177,16 +177,26 @@ const Rect kCanvas{Vec2::Zero(), Vec2(20.0, 20.0)};
 
 TEST(ChordWheel, AnglesAreRadiansOnTheCircleOfFifths) {
     const WheelGeometry g;
-    // C at the top of the inner ring (radius 0.2 * 10 m = 2 m), G 30 degrees clockwise.
+    // C at the top of the inner ring (radius majorRadius * 10 m), G 30 degrees clockwise.
+    const double r = g.majorRadius * 10.0;
+    EXPECT_DOUBLE_EQ(g.radiusMetres(WheelRing::Major, kCanvas), r);
     const Vec2 c = g.position(*wheelPlace(chord("C:maj")), kCanvas);
     EXPECT_NEAR(c.x(), 10.0, 1e-12);
-    EXPECT_NEAR(c.y(), 12.0, 1e-12);
+    EXPECT_NEAR(c.y(), 10.0 + r, 1e-12);
     const Vec2 gp = g.position(*wheelPlace(chord("G:maj")), kCanvas);
-    EXPECT_NEAR(gp.x(), 10.0 + 2.0 * std::sin(std::numbers::pi / 6), 1e-12);
-    EXPECT_NEAR(gp.y(), 10.0 + 2.0 * std::cos(std::numbers::pi / 6), 1e-12);
-    // F# opposite C.
+    EXPECT_NEAR(gp.x(), 10.0 + r * std::sin(std::numbers::pi / 6), 1e-12);
+    EXPECT_NEAR(gp.y(), 10.0 + r * std::cos(std::numbers::pi / 6), 1e-12);
+    // F# opposite C; E (four fifths up) at 4 o'clock.
     const Vec2 fs = g.position(*wheelPlace(chord("F#:maj")), kCanvas);
-    EXPECT_NEAR(fs.y(), 8.0, 1e-12);
+    EXPECT_NEAR(fs.y(), 10.0 - r, 1e-12);
+    const Vec2 e = g.position(*wheelPlace(chord("E:maj")), kCanvas);
+    EXPECT_NEAR(e.x(), 10.0 + r * std::cos(std::numbers::pi / 6), 1e-12);
+    EXPECT_NEAR(e.y(), 10.0 - r * std::sin(std::numbers::pi / 6), 1e-12);
+    // The rings are ordered, and the outer one keeps its Gaussians on the canvas.
+    EXPECT_LT(g.majorRadius, g.minorRadius);
+    EXPECT_LT(g.minorRadius, g.otherRadius);
+    const MappingSettings defaults;
+    EXPECT_LE(g.radiusMetres(WheelRing::Other, kCanvas) + defaults.orbitRadius * 20.0, 10.0);
     EXPECT_FALSE(wheelPlace(chord("N")));
 }
 

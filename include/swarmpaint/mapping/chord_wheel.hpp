@@ -35,9 +35,11 @@ std::optional<WheelPlace> wheelPlace(const music::Chord& chord);
 // The position of a place on the canvas (metres), for a wheel centred in
 // `area` with ring radii given as fractions of half the canvas's shorter side.
 struct WheelGeometry {
-    double majorRadius = 0.2;   // of min(width, height) / 2
-    double minorRadius = 0.4;
-    double otherRadius = 0.6;
+    // (the authors: 3, 6, 9 on a 20-wide arena = 0.3, 0.6, 0.9; the outer
+    // ring is kept inside so its Gaussians stay on the canvas)
+    double majorRadius = 0.3;   // of min(width, height) / 2
+    double minorRadius = 0.55;
+    double otherRadius = 0.8;
 
     Vec2 position(const WheelPlace& place, const Rect& area) const;
     double radiusMetres(WheelRing ring, const Rect& area) const;

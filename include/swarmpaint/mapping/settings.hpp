@@ -23,12 +23,13 @@ struct MappingSettings {
 
     // --- shape of the emotion Gaussians ---------------------------------
     // Spread sigma of each Gaussian, as a fraction of the canvas width
-    // (authors: 3 on their 20-wide arena = 0.15).
-    double sigma = 0.15;
+    // (authors: 3 on their 20-wide arena = 0.15; narrower here so chords far
+    // apart on the wheel paint apart).
+    double sigma = 0.1;
     // The Gaussians of one chord sit evenly on a small circle around its
     // place, radius as a fraction of the canvas width (authors: rho = 3 of
     // 20 = 0.15) ...
-    double orbitRadius = 0.12;
+    double orbitRadius = 0.1;
     // ... which turns at this rate, rad/s (authors: 1 degree per 0.01 s step
     // = 1.745 rad/s). This gives the paintings their swirl; 0 holds still.
     double orbitRadPerSecond = 1.745;
