@@ -25,6 +25,7 @@ Usage:
   swarmpaint gallery MUSIC [options]            the piece painted by each of the 13 setups, side by side
   swarmpaint analyze FILE [options]             chords, key, functions and tempo of audio or MIDI
   swarmpaint synth MIDI --out FILE.wav          play a MIDI file through the built-in piano synth
+  swarmpaint wheel --out FILE.png [--key K]     draw the chord wheel: where each chord paints, in which colours
   swarmpaint setups                             list the paper's 13 robot setups (Table I)
   swarmpaint help [COMMAND]                     this text, or a command's options
   swarmpaint --version
@@ -117,6 +118,13 @@ const char* const kSynthUsage = R"(Usage: swarmpaint synth MIDI --out FILE.wav [
 
 Plays a Standard MIDI file through swarmpaint's own additive piano-like
 synthesiser into a mono 16-bit WAV at 44.1 kHz (what --via-audio analyses).
+)";
+
+const char* const kWheelUsage = R"(Usage: swarmpaint wheel --out FILE.png [--key KEY] [--size PIXELS] [--mapping FILE]
+
+Draws the chord wheel on the canvas: the major, minor and diminished rings,
+each chord at its place on the circle of fifths, coloured by the mix of the
+emotions its harmonic function has in KEY (default "C major").
 )";
 
 [[noreturn]] void usageError(const std::string& message) { throw InputError("", "", message); }
@@ -422,6 +430,34 @@ int synthCommand(const std::vector<std::string>& args) {
     return runSynth(o);
 }
 
+int wheelCommand(const std::vector<std::string>& args) {
+    WheelOptions o;
+    std::optional<std::string> out;
+    ArgWalker w(args, "wheel");
+    while (w.next()) {
+        const std::string& arg = w.arg();
+        if (arg == "--help" || arg == "-h") {
+            std::fputs(kWheelUsage, stdout);
+            return kExitOk;
+        } else if (arg == "--out" || arg == "-o") {
+            out = w.value();
+        } else if (arg == "--key") {
+            o.key = w.value();
+        } else if (arg == "--size") {
+            o.sizePx = static_cast<int>(parseInteger(arg, w.value(), 200, 4096));
+        } else if (arg == "--mapping") {
+            o.mappingFile = w.value();
+        } else if (w.isOption()) {
+            w.unknown();
+        } else {
+            usageError("wheel: takes no file argument (got '" + arg + "'); use --out FILE.png");
+        }
+    }
+    if (!out) usageError("wheel: --out FILE.png is required");
+    o.out = *out;
+    return runWheel(o);
+}
+
 int dispatch(const std::vector<std::string>& args) {
     if (args.empty()) {
         std::fputs(kUsage, stderr);
@@ -444,6 +480,7 @@ int dispatch(const std::vector<std::string>& args) {
         else if (rest[0] == "render") std::fputs(kRenderUsage, stdout);
         else if (rest[0] == "gallery") std::fputs(kGalleryUsage, stdout);
         else if (rest[0] == "synth") std::fputs(kSynthUsage, stdout);
+        else if (rest[0] == "wheel") std::fputs(kWheelUsage, stdout);
         else if (rest[0] == "setups") std::puts("Usage: swarmpaint setups\n\nLists the paper's Table I setups.");
         else usageError("help: no command '" + rest[0] + "'");
         return kExitOk;
@@ -453,6 +490,7 @@ int dispatch(const std::vector<std::string>& args) {
     if (cmd == "render") return renderCommand(rest);
     if (cmd == "gallery") return galleryCommand(rest);
     if (cmd == "synth") return synthCommand(rest);
+    if (cmd == "wheel") return wheelCommand(rest);
     if (cmd == "setups") {
         if (!rest.empty() && (rest[0] == "--help" || rest[0] == "-h")) {
             std::puts("Usage: swarmpaint setups\n\nLists the paper's Table I setups.");

@@ -95,7 +95,15 @@ struct SynthCommandOptions {
     bool quiet = false;
 };
 
+struct WheelOptions {
+    std::string out;
+    std::string key = "C major";
+    std::optional<std::string> mappingFile;
+    int sizePx = 800;
+};
+
 int runRender(const RenderOptions& options);
+int runWheel(const WheelOptions& options);
 int runGallery(const GalleryOptions& options);
 int runSynth(const SynthCommandOptions& options);
 

@@ -80,3 +80,65 @@ canvas::Image8 contactSheet(const std::vector<canvas::Image8>& tiles, const std:
 }
 
 }  // namespace swarmpaint::app
+
+namespace swarmpaint::app {
+
+mapping::Srgb mixColour(std::span<const mapping::Emotion> emotions, const mapping::Palette& palette) {
+    if (emotions.empty()) return {1.0, 1.0, 1.0};
+    Cmy sum{0.0, 0.0, 0.0};
+    for (const auto e : emotions) {
+        const Cmy c = palette.cmy(e);
+        for (std::size_t p = 0; p < 3; ++p) sum[p] += c[p] / static_cast<double>(emotions.size());
+    }
+    return {1.0 - sum[0], 1.0 - sum[1], 1.0 - sum[2]};
+}
+
+canvas::Image8 chordWheelPicture(const mapping::MappingSettings& settings, const mapping::Palette& palette,
+                                 const music::Key& key, int sizePx) {
+    canvas::Image8 image;
+    image.width = image.height = sizePx;
+    image.rgb.assign(static_cast<std::size_t>(sizePx) * sizePx * 3, 255);
+    cv::Mat mat = asMat(image);
+    const Rect area{Vec2::Zero(), Vec2(20.0, 20.0)};
+    const double scale = sizePx / area.width();
+    auto px = [&](const Vec2& m) { return cv::Point2d(m.x() * scale, (area.height() - m.y()) * scale); };
+    const cv::Point2d centre = px(Vec2(10.0, 10.0));
+    const cv::Scalar grey(200, 200, 200), ink(40, 40, 40);
+    for (const auto ring : {mapping::WheelRing::Major, mapping::WheelRing::Minor, mapping::WheelRing::Other}) {
+        const int r = static_cast<int>(std::lround(settings.wheel.radiusMetres(ring, area) * scale));
+        cv::circle(mat, centre, r, grey, 1, cv::LINE_AA);
+    }
+    cv::rectangle(mat, cv::Rect(0, 0, sizePx, sizePx), grey, 2);
+    const double font = sizePx / 1900.0;
+    const int dot = std::max(6, sizePx / 27);
+    using Q = music::ChordQuality;
+    // The chords drawn: on each ring the 12 of one quality (aug shares the
+    // outer ring with dim, so it is left out of the picture).
+    for (const Q quality : {Q::Maj, Q::Min, Q::Dim}) {
+        for (int root = 0; root < 12; ++root) {
+            const music::Chord chord{root, quality, -1};
+            const auto place = mapping::wheelPlace(chord);
+            const Vec2 m = settings.wheel.position(*place, area);
+            const auto function = music::classify(chord, key);
+            const mapping::Srgb c = mixColour(mapping::emotionsOf(function), palette);
+            const cv::Point2d p = px(m);
+            cv::circle(mat, p, dot, cv::Scalar(255 * c.r, 255 * c.g, 255 * c.b), cv::FILLED, cv::LINE_AA);
+            cv::circle(mat, p, dot, ink, 1, cv::LINE_AA);
+            // Short names inside the dots: C, Am, Bdim (Harte: C:maj, A:min, B:dim).
+            std::string name(music::pitchClassName(root));
+            if (quality == Q::Min) name += "m";
+            if (quality == Q::Dim) name += "dim";
+            int baseline = 0;
+            const cv::Size text = cv::getTextSize(name, cv::FONT_HERSHEY_SIMPLEX, font, 1, &baseline);
+            const double luma = 0.3 * c.r + 0.59 * c.g + 0.11 * c.b;
+            cv::putText(mat, name, cv::Point(static_cast<int>(p.x - text.width / 2.0), static_cast<int>(p.y + text.height / 2.0)),
+                        cv::FONT_HERSHEY_SIMPLEX, font, luma > 0.5 ? ink : cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+        }
+    }
+    const std::string title = "chord wheel, colours read in " + music::toString(key);
+    cv::putText(mat, title, cv::Point(sizePx / 40, sizePx - sizePx / 40), cv::FONT_HERSHEY_SIMPLEX, 1.4 * font, ink, 1,
+                cv::LINE_AA);
+    return image;
+}
+
+}  // namespace swarmpaint::app

@@ -4,7 +4,12 @@
 // time-lapse videos; labelled tiles for the setup gallery. CPU only.
 
 #include "swarmpaint/canvas/image.hpp"
+#include "swarmpaint/mapping/palette.hpp"
+#include "swarmpaint/mapping/settings.hpp"
+#include "swarmpaint/music/chord.hpp"
 #include "swarmpaint/sim/simulation.hpp"
+
+#include <span>
 
 #include <string>
 #include <vector>
@@ -20,5 +25,19 @@ canvas::Image8 paintingWithRobots(const sim::Simulation& sim);
 // underneath; all tiles must have the same size. White background.
 canvas::Image8 contactSheet(const std::vector<canvas::Image8>& tiles, const std::vector<std::string>& labels,
                             int columns, const std::string& title);
+
+}  // namespace swarmpaint::app
+
+namespace swarmpaint::app {
+
+// The chord wheel on a canvas of `sizePx` square: the three rings, every
+// chord's place (majors by root, minors beside their relative major,
+// diminished by the key they lead to), each chord drawn in the mix of its
+// emotions' colours when read in `key`, and its Harte name.
+canvas::Image8 chordWheelPicture(const mapping::MappingSettings& settings, const mapping::Palette& palette,
+                                 const music::Key& key, int sizePx);
+
+// The mix of an emotion list's colours, as the paint would mix them (mean CMY).
+mapping::Srgb mixColour(std::span<const mapping::Emotion> emotions, const mapping::Palette& palette);
 
 }  // namespace swarmpaint::app

@@ -255,6 +255,19 @@ int runGallery(const GalleryOptions& o) {
     return 0;
 }
 
+int runWheel(const WheelOptions& o) {
+    requireFolderOf(o.out);
+    const auto key = music::parseKey(o.key);
+    if (!key) throw InputError("", "--key", "expected a key such as 'C major' or 'F# minor', got '" + o.key + "'");
+    const mapping::MappingSettings settings =
+        o.mappingFile ? mapping::loadMappingSettings(*o.mappingFile) : mapping::MappingSettings{};
+    const auto palette = mapping::loadPalette(sim::assetPath("palettes/plutchik.json").string());
+    canvas::writePng(o.out, chordWheelPicture(settings, palette, *key, o.sizePx),
+                     {{"Software", "swarmpaint"}, {"Title", "chord wheel in " + music::toString(*key)}});
+    std::printf("wrote %s\n", std::filesystem::absolute(o.out).c_str());
+    return 0;
+}
+
 int runSynth(const SynthCommandOptions& o) {
     requireFolderOf(o.out);
     if (!looksLikeMidi(o.midiPath)) {
