@@ -14,6 +14,7 @@ packages=(
     libopencv-dev
     libaubio-dev
     libimgui-dev libstb-dev libglfw3-dev libosmesa6-dev libgl-dev
+    librtaudio-dev
     libpng-dev
     nlohmann-json3-dev
     libgtest-dev libgmock-dev libbenchmark-dev

@@ -52,11 +52,15 @@ target_compile_definitions(swarmpaint_sim PRIVATE
 
 # OpenCV (video writer, drawing and labels for videos and contact sheets).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio)
+# RtAudio (sound output for the window; ALSA / PulseAudio / JACK as Debian builds it).
+pkg_check_modules(RTAUDIO REQUIRED IMPORTED_TARGET rtaudio)
+find_package(Threads REQUIRED)
 swarmpaint_add_module(app
     SOURCES app/cli.cpp app/commands.cpp app/analyze_command.cpp app/progress.cpp
-            app/music_run.cpp app/render_command.cpp app/frames.cpp
+            app/music_run.cpp app/render_command.cpp app/frames.cpp app/audio_player.cpp app/music_loader.cpp
     PUBLIC_DEPS swarmpaint::sim swarmpaint::music swarmpaint::mapping
-    PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_videoio)
+    PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_videoio PkgConfig::RTAUDIO
+                 Threads::Threads)
 
 add_executable(swarmpaint main.cpp)
 target_link_libraries(swarmpaint PRIVATE swarmpaint::app swarmpaint::options)
