@@ -1,13 +1,12 @@
 #include "swarmpaint/mapping/palette.hpp"
 
 #include "swarmpaint/core/error.hpp"
+#include "swarmpaint/core/file.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 namespace swarmpaint::mapping {
 
@@ -99,11 +98,7 @@ Palette parsePalette(const std::string& jsonText, const std::string& displayName
 }
 
 Palette loadPalette(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, "", "cannot open the palette file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parsePalette(text.str(), path);
+    return parsePalette(readTextFile(path), path);
 }
 
 }  // namespace swarmpaint::mapping

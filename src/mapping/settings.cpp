@@ -1,12 +1,12 @@
 #include "swarmpaint/mapping/settings.hpp"
 
 #include "swarmpaint/core/error.hpp"
+#include "swarmpaint/core/file.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <utility>
 
@@ -97,11 +97,7 @@ MappingSettings parseMappingSettings(const std::string& jsonText, const std::str
 }
 
 MappingSettings loadMappingSettings(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, "", "cannot open the mapping settings file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parseMappingSettings(text.str(), path);
+    return parseMappingSettings(readTextFile(path), path);
 }
 
 }  // namespace swarmpaint::mapping

@@ -1,5 +1,7 @@
 #include "json_reader.hpp"
 
+#include "swarmpaint/core/file.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -45,17 +47,6 @@ Json parseJson(const std::string& text, const std::string& file) {
         const auto bracket = what.find("] ");
         throw InputError(file, "", "malformed JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)));
     }
-}
-
-std::string readTextFile(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a directory, not a file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, "", "cannot open file for reading");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (in.bad()) throw InputError(path, "", "read error");
-    return ss.str();
 }
 
 Json readJsonFile(const std::string& path) { return parseJson(readTextFile(path), path); }

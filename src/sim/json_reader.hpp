@@ -4,6 +4,7 @@
 // are errors too, so a typo never goes unnoticed.
 
 #include "swarmpaint/core/error.hpp"
+#include "swarmpaint/core/file.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -18,8 +19,6 @@ using Json = nlohmann::json;
 
 // Parses `text`; throws InputError("FILE: line L, column C: ...") on malformed JSON.
 Json parseJson(const std::string& text, const std::string& file);
-// The whole file as text; throws InputError when it cannot be read.
-std::string readTextFile(const std::string& path);
 // Reads and parses a file; throws InputError when it cannot be read.
 Json readJsonFile(const std::string& path);
 
