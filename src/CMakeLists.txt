@@ -1,11 +1,11 @@
 # One static library per module; dependencies point one way:
-#   core <- music <- mapping (to come)  |  core <- coverage, robots, canvas
+#   core <- music <- mapping -> coverage (density types only)  |  core <- coverage, robots, canvas
 #   sim joins coverage, robots and canvas; app <- main
 # (coverage knows nothing of music; canvas knows nothing of coverage.)
 
 configure_file(core/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 swarmpaint_add_module(core
-    SOURCES core/types.cpp core/error.cpp ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
+    SOURCES core/types.cpp core/error.cpp core/file.cpp ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
     PUBLIC_DEPS Eigen3::Eigen)
 
 # Music analysis (issue 3 builds on this): MIDI files for now.
@@ -15,7 +15,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(AUBIO REQUIRED IMPORTED_TARGET aubio)
 swarmpaint_add_module(music
     SOURCES music/midi_file.cpp music/chord.cpp music/harmonic_function.cpp music/chroma.cpp music/fft.cpp
-            music/audio.cpp music/beat_tracker.cpp music/chord_decoder.cpp music/key_finder.cpp music/analyzer.cpp
+            music/audio.cpp music/synth.cpp music/beat_tracker.cpp music/chord_decoder.cpp music/key_finder.cpp music/analyzer.cpp
     PUBLIC_DEPS swarmpaint::core
     PRIVATE_DEPS PkgConfig::AUBIO)
 
@@ -24,6 +24,13 @@ swarmpaint_add_module(coverage
             coverage/voronoi.cpp coverage/controller.cpp
     PUBLIC_DEPS swarmpaint::core
     PRIVATE_DEPS CGAL::CGAL)
+
+# Music -> emotions -> Plutchik colours -> Gaussian densities (issue 4).
+swarmpaint_add_module(mapping
+    SOURCES mapping/emotion.cpp mapping/palette.cpp mapping/chord_wheel.cpp mapping/settings.cpp
+            mapping/music_painter.cpp
+    PUBLIC_DEPS swarmpaint::music swarmpaint::coverage
+    PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 swarmpaint_add_module(robots
     SOURCES robots/unicycle.cpp robots/swarm_world.cpp
@@ -51,8 +58,6 @@ target_compile_definitions(swarmpaint_sim PRIVATE
 find_package(glfw3 3.3 REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-# Music playback in the window (Debian's librtaudio-dev); no device at run time is fine.
-pkg_check_modules(RTAUDIO REQUIRED IMPORTED_TARGET rtaudio)
 pkg_get_variable(SWARMPAINT_IMGUI_INCLUDEDIR imgui includedir)
 find_path(SWARMPAINT_IMGUI_BACKEND_DIR imgui_impl_opengl3.cpp
     PATHS /usr/share/doc/libimgui-dev/examples/backends /usr/share/doc/imgui/examples/backends
@@ -80,13 +85,20 @@ swarmpaint_add_module(render
     PRIVATE_DEPS swarmpaint_imgui_backends PkgConfig::OSMESA glfw)
 target_include_directories(swarmpaint_render PUBLIC ${SWARMPAINT_IMGUI_INCLUDEDIR}/backends)
 
+# OpenCV (video writer, drawing and labels for videos and contact sheets).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio)
+# RtAudio (sound output for the window; ALSA / PulseAudio / JACK as Debian builds it).
+pkg_check_modules(RTAUDIO REQUIRED IMPORTED_TARGET rtaudio)
+find_package(Threads REQUIRED)
 swarmpaint_add_module(app
     SOURCES app/cli.cpp app/commands.cpp app/analyze_command.cpp app/progress.cpp
+            app/music_run.cpp app/render_command.cpp app/frames.cpp app/audio_player.cpp app/music_loader.cpp
             app/gui_session.cpp app/gui_app.cpp app/headless_ui.cpp app/gui_settings.cpp app/gui_commands.cpp
             app/panel_canvas.cpp app/panel_scenario.cpp app/panel_painting.cpp app/panel_swarm.cpp app/panel_overlays.cpp
-            app/panel_music.cpp app/panel_status.cpp app/audio_player.cpp
-    PUBLIC_DEPS swarmpaint::sim swarmpaint::music swarmpaint::render
-    PRIVATE_DEPS nlohmann_json::nlohmann_json glfw PkgConfig::RTAUDIO)
+            app/panel_music.cpp app/panel_status.cpp
+    PUBLIC_DEPS swarmpaint::sim swarmpaint::music swarmpaint::mapping swarmpaint::render
+    PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_videoio PkgConfig::RTAUDIO
+                 Threads::Threads glfw)
 
 add_executable(swarmpaint main.cpp)
 target_link_libraries(swarmpaint PRIVATE swarmpaint::app swarmpaint::options)

@@ -1,24 +1,27 @@
-#include "audio_player.hpp"
-
-#include "swarmpaint/core/error.hpp"
-#include "swarmpaint/music/audio.hpp"
+#include "swarmpaint/app/audio_player.hpp"
 
 #include <RtAudio.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
-
 namespace swarmpaint::app {
+
+struct AudioPlayer::Device {
+    RtAudio audio;
+    unsigned channels = 2;
+    unsigned rate = 44100;
+    bool open = false;
+};
+
 namespace {
 
-constexpr double kRate = music::kAnalysisRate;   // Hz, what the reader delivers and the stream plays
-
-// ALSA, PulseAudio and JACK print their probing (no card, no server) on
-// stderr; the window reports the outcome in one notice instead.
+// ALSA and PulseAudio print their own lines on stderr while RtAudio probes
+// for devices (a machine without a sound card gets a dozen); we report in
+// one notice instead, so stderr is muted around the probing.
 class QuietStderr {
 public:
     QuietStderr() {
@@ -42,96 +45,122 @@ private:
     int m_saved = -1;
 };
 
+int callback(void* out, void* /*in*/, unsigned frames, double /*time*/, RtAudioStreamStatus /*status*/, void* user) {
+    auto* player = static_cast<AudioPlayer*>(user);
+    return player->fill(static_cast<float*>(out), frames, 2);
+}
+
 }  // namespace
 
-AudioPlayer::AudioPlayer(const std::string& path, bool useDevice) : m_path(path) {
-    m_samples = music::readAudioFile(path);
+AudioPlayer::AudioPlayer(bool useDevice) {
     if (!useDevice) {
-        m_notice = "silent (no sound device used)";
+        m_notice = "sound is off (--mute)";
         return;
     }
+    QuietStderr quiet;
     try {
-        QuietStderr quiet;
-        m_audio = std::make_unique<RtAudio>();
-        m_audio->showWarnings(false);
-        if (m_audio->getDeviceCount() == 0) {
-            m_notice = "no sound device: the music plays silently";
-            m_audio.reset();
+        m_device = std::make_unique<Device>();
+        m_device->audio.showWarnings(false);   // its own stderr lines; we report in one notice
+        if (m_device->audio.getDeviceCount() == 0) {
+            m_notice = "no audio output device: playing silently";
+            m_device.reset();
             return;
         }
-        RtAudio::StreamParameters out;
-        out.deviceId = m_audio->getDefaultOutputDevice();
-        out.nChannels = 2;
-        // 512 frames: 11.6 ms at 44.1 kHz, short enough for the painting to follow.
-        unsigned int frames = 512;
-        m_audio->openStream(&out, nullptr, RTAUDIO_FLOAT32, static_cast<unsigned int>(kRate), &frames, &AudioPlayer::callback, this);
-        m_audio->startStream();
-        m_streaming = true;
+        m_output = Output::Device;
     } catch (const std::exception& e) {
-        m_notice = std::string("the sound device did not open (") + e.what() + "): the music plays silently";
-        m_audio.reset();
-        m_streaming = false;
+        m_notice = std::string("no sound (") + e.what() + "): playing silently";
+        m_device.reset();
     }
 }
 
 AudioPlayer::~AudioPlayer() {
-    if (m_audio && m_streaming) {
+    if (m_device && m_device->open) {
         try {
-            QuietStderr quiet;
-            if (m_audio->isStreamRunning()) m_audio->stopStream();
-            if (m_audio->isStreamOpen()) m_audio->closeStream();
+            if (m_device->audio.isStreamRunning()) m_device->audio.stopStream();
+            m_device->audio.closeStream();
         } catch (const std::exception&) {
-            // Closing a stream that is already gone: nothing left to do.
+            // Shutting down: nothing left to tell.
         }
     }
 }
 
-int AudioPlayer::callback(void* output, void*, unsigned int frames, double, unsigned int, void* self) {
-    auto* p = static_cast<AudioPlayer*>(self);
-    auto* out = static_cast<float*>(output);
-    const std::size_t total = p->m_samples.size();
-    const std::size_t start = p->m_frame.load(std::memory_order_relaxed);
-    const bool playing = p->m_playing.load(std::memory_order_relaxed);
-    std::size_t f = start;
-    for (unsigned int i = 0; i < frames; ++i) {
-        const float s = (playing && f < total) ? p->m_samples[f++] : 0.0f;
-        out[2 * i] = s;
-        out[2 * i + 1] = s;
+int AudioPlayer::fill(float* out, unsigned frames, unsigned channels) {
+    const std::size_t start = m_frame.load(std::memory_order_relaxed);
+    const float gain = m_volume.load(std::memory_order_relaxed);
+    const bool on = m_playing.load(std::memory_order_relaxed);
+    std::size_t k = start;
+    for (unsigned i = 0; i < frames; ++i) {
+        const float v = (on && k < m_samples.size()) ? gain * m_samples[k++] : 0.0f;
+        for (unsigned c = 0; c < channels; ++c) out[i * channels + c] = v;
     }
-    if (playing) {
-        if (f >= total) p->m_playing.store(false, std::memory_order_relaxed);
-        // A seek from the UI while we copied wins: store only if nobody moved the position.
-        std::size_t expected = start;
-        p->m_frame.compare_exchange_strong(expected, f, std::memory_order_relaxed);
-    }
+    // A seek between the load and this store wins: only advance from where we read.
+    std::size_t expected = start;
+    m_frame.compare_exchange_strong(expected, k, std::memory_order_relaxed);
     return 0;
 }
 
+void AudioPlayer::load(std::vector<float> mono, double rate) {
+    pause();
+    if (m_device && m_device->open) {
+        try {
+            if (m_device->audio.isStreamRunning()) m_device->audio.stopStream();
+            m_device->audio.closeStream();
+        } catch (const std::exception&) {
+        }
+        m_device->open = false;
+    }
+    m_samples = std::move(mono);
+    m_rate = rate > 0.0 ? rate : 44100.0;
+    m_frame.store(0);
+    m_silentBase = 0.0;
+    if (m_output != Output::Device) return;
+    QuietStderr quiet;
+    try {
+        RtAudio::StreamParameters params;
+        params.deviceId = m_device->audio.getDefaultOutputDevice();
+        params.nChannels = 2;
+        unsigned bufferFrames = 512;
+        m_device->rate = static_cast<unsigned>(m_rate);
+        m_device->audio.openStream(&params, nullptr, RTAUDIO_FLOAT32, m_device->rate, &bufferFrames, &callback, this);
+        m_device->audio.startStream();
+        m_device->open = true;
+    } catch (const std::exception& e) {
+        m_notice = std::string("cannot open the sound card (") + e.what() + "): playing silently";
+        m_output = Output::Silent;
+        m_device.reset();
+    }
+}
+
 void AudioPlayer::play() {
-    if (m_frame.load() >= m_samples.size()) m_frame.store(0);
+    if (m_playing.load()) return;
+    if (m_output == Output::Silent) {
+        m_silentStart = std::chrono::steady_clock::now();
+    }
     m_playing.store(true);
 }
 
-void AudioPlayer::pause() { m_playing.store(false); }
+void AudioPlayer::pause() {
+    if (!m_playing.load()) return;
+    if (m_output == Output::Silent) m_silentBase = position();
+    m_playing.store(false);
+}
 
 void AudioPlayer::seek(double seconds) {
-    const double s = std::isfinite(seconds) ? std::clamp(seconds, 0.0, duration()) : 0.0;
-    m_frame.store(std::min(m_samples.size(), static_cast<std::size_t>(std::llround(s * kRate))));
+    const double t = std::clamp(seconds, 0.0, duration());
+    m_frame.store(static_cast<std::size_t>(t * m_rate));
+    m_silentBase = t;
+    m_silentStart = std::chrono::steady_clock::now();
 }
 
-double AudioPlayer::position() const { return static_cast<double>(m_frame.load(std::memory_order_relaxed)) / kRate; }
-
-double AudioPlayer::duration() const { return static_cast<double>(m_samples.size()) / kRate; }
-
-void AudioPlayer::tick(double wallSeconds) {
-    if (m_streaming || !playing() || !(wallSeconds > 0.0)) return;
-    const std::size_t f = m_frame.load() + static_cast<std::size_t>(std::llround(wallSeconds * kRate));
-    if (f >= m_samples.size()) {
-        m_frame.store(m_samples.size());
-        m_playing.store(false);
-    } else {
-        m_frame.store(f);
-    }
+double AudioPlayer::position() const {
+    if (m_output == Output::Device) return std::min(duration(), static_cast<double>(m_frame.load()) / m_rate);
+    if (!m_playing.load()) return m_silentBase;
+    const double run = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_silentStart).count();
+    return std::min(duration(), m_silentBase + run);
 }
+
+double AudioPlayer::duration() const { return static_cast<double>(m_samples.size()) / m_rate; }
+
+void AudioPlayer::setVolume(double gain) { m_volume.store(static_cast<float>(std::clamp(gain, 0.0, 1.0))); }
 
 }  // namespace swarmpaint::app

@@ -1,7 +1,12 @@
 #include "gui_app.hpp"
 
-#include "audio_player.hpp"
+#include "swarmpaint/app/audio_player.hpp"
 #include "swarmpaint/core/error.hpp"
+#include "swarmpaint/mapping/emotion.hpp"
+#include "swarmpaint/mapping/palette.hpp"
+#include "swarmpaint/mapping/settings.hpp"
+#include "swarmpaint/music/audio.hpp"
+#include "swarmpaint/sim/assets.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -24,37 +29,24 @@ GuiApp::~GuiApp() = default;
 bool GuiApp::applyMusicCommand(const Command& c) {
     using Kind = Command::Kind;
     switch (c.kind) {
-    case Kind::OpenAudio: {
+    case Kind::OpenAudio:
         if (c.text.empty()) {
-            m_state.message = "open: type an audio file name first";
-            return true;
+            m_state.message = "open: type a music file name first";
+        } else if (!m_loader.start(c.text)) {
+            m_state.message = "still loading " + m_loader.path();
+        } else {
+            m_state.message = "loading " + c.text;
         }
-        if (m_loading.valid()) {
-            m_state.message = "still loading " + m_loadingPath;
-            return true;
-        }
-        // Decoding a long file takes seconds: a worker thread does it (it
-        // touches nothing but its own player) and the frame loop picks the
-        // player up when it is ready.
-        m_loadingPath = c.text;
-        const bool device = m_soundDevice;
-        m_loading = std::async(std::launch::async, [path = c.text, device] { return std::make_unique<AudioPlayer>(path, device); });
-        m_state.message = "loading " + c.text;
         return true;
-    }
     case Kind::PlayPause:
         if (m_player) m_player->playing() ? m_player->pause() : m_player->play();
         return true;
     case Kind::SeekMusic:
-        if (m_player) {
-            m_player->seek(c.value);
-            m_lastMusicPosition = m_player->position();
-        }
+        if (m_player) m_player->seek(c.value);
         return true;
     case Kind::RestartMusic:
         if (m_player) {
             m_player->seek(0.0);
-            m_lastMusicPosition = 0.0;
             m_player->play();
         }
         return true;
@@ -63,34 +55,91 @@ bool GuiApp::applyMusicCommand(const Command& c) {
     }
 }
 
-void GuiApp::pollMusicLoad() {
-    if (!m_loading.valid() || m_loading.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
-    try {
-        m_player = m_loading.get();
-        m_lastMusicPosition = 0.0;
-        m_player->play();
-        m_state.message = "playing " + m_loadingPath + (m_player->silent() ? " (" + m_player->notice() + ")" : "");
-        rememberRecent(m_state.scenario.recent, m_loadingPath);
-    } catch (const std::exception& e) {
-        m_state.message = std::string("open failed: ") + e.what();
+std::string GuiApp::installMusic(LoadedMusic music) {
+    mapping::MusicPainter painter(mapping::MappingSettings{}, mapping::loadPalette(sim::assetPath("palettes/plutchik.json").string()),
+                                  m_session.scenario().canvas);
+    painter.setMusic(music.analysis);
+    if (!m_player) m_player = std::make_unique<AudioPlayer>(m_soundDevice);
+    m_player->load(std::move(music.audio), music::kAnalysisRate);
+    music.audio.clear();
+    const std::string path = music.path;
+    m_music = std::move(music);
+    m_session.setMusic(std::move(painter));
+    m_player->play();
+
+    // The timeline: each chord in the colour of its function's first emotion.
+    MusicUiState& m = m_state.music;
+    m.timeline.clear();
+    const auto& palette = m_session.painter()->palette();
+    for (const auto& seg : m_music->analysis.segments) {
+        MusicUiState::Segment t;
+        t.start = seg.start;
+        t.end = seg.end;
+        t.chord = music::toHarte(seg.chord);
+        const auto emotions = mapping::emotionsOf(seg.function);
+        if (!emotions.empty()) t.colour = palette.cmy(emotions.front());
+        m.timeline.push_back(std::move(t));
     }
-    m_loading = {};
+    m.title = m_music->title;
+    m.key = music::toString(m_music->analysis.globalKey);
+    rememberRecent(m_state.scenario.recent, path);
+    return "playing " + path + (m_player->output() == AudioPlayer::Output::Silent ? " (" + m_player->notice() + ")" : "");
+}
+
+void GuiApp::pollMusicLoad() {
+    if (m_loader.busy()) return;
+    if (auto music = m_loader.takeResult()) {
+        try {
+            m_state.message = installMusic(std::move(*music));
+        } catch (const std::exception& e) {
+            m_state.message = std::string("open failed: ") + e.what();
+        }
+    } else if (auto error = m_loader.takeError()) {
+        m_state.message = "open failed: " + *error;
+    }
 }
 
 void GuiApp::syncMusic() {
     MusicUiState& m = m_state.music;
-    m.loaded = m_player != nullptr;
-    m.loading = m_loading.valid();
-    m.playing = m_player && m_player->playing();
-    m.positionSeconds = m_player ? m_player->position() : 0.0;
-    m.durationSeconds = m_player ? m_player->duration() : 0.0;
-    m.playerNotice = m_player ? m_player->notice() : std::string();
+    m.loading = m_loader.busy();
+    if (m.loading) {
+        m.loadStage = m_loader.stage();
+        m.loadProgress = m_loader.progress();
+    }
+    m.loaded = m_player != nullptr && m_music.has_value();
+    m.playing = m.loaded && m_player->playing();
+    m.positionSeconds = m.loaded ? m_player->position() : 0.0;
+    m.durationSeconds = m.loaded ? m_player->duration() : 0.0;
+    m.playerNotice = m.loaded ? m_player->notice() : std::string();
+    const mapping::MusicPainter* painter = m_session.painter();
+    m.available = painter != nullptr;
+    if (!painter) return;
+    // What is being painted now (the painter's state at its last step).
+    const auto& ps = painter->state();
+    m.tempoBpm = ps.tempoBpm;
+    m.currentChord.reset();
+    m.chord = "N";
+    m.function.clear();
+    if (ps.chord) {
+        m.currentChord = ps.chord->chord;
+        m.chord = music::toHarte(ps.chord->chord);
+        m.key = music::toString(ps.chord->key);
+        m.function = std::string(music::functionId(ps.chord->function));
+    }
+    m.emotions.clear();
+    for (const auto e : ps.emotions) {
+        EmotionSwatch sw;
+        sw.name = std::string(mapping::emotionName(e));
+        sw.weight = ps.transition;
+        sw.colour = painter->palette().cmy(e);
+        m.emotions.push_back(std::move(sw));
+    }
 }
 
 void GuiApp::syncFromSession() {
     const sim::Simulation& sim = m_session.sim();
     // The sliders show what the simulation runs (a preset brings its own L and w).
-    m_state.painting.L = sim.scenario().L;
+    m_state.painting.L = m_session.userL();   // with music the tempo scales it in the simulation
     m_state.painting.trailWidth = sim.scenario().trailWidth;
     m_state.painting.mode = sim.scenario().mode;
     m_state.painting.paused = m_session.paused();
@@ -129,14 +178,10 @@ void GuiApp::updateTextures() {
 
 void GuiApp::frame(double wallSeconds, const FrameStats& stats) {
     pollMusicLoad();
-    if (m_player) {
-        // With music open, its clock drives the painting: paused music pauses
-        // the robots, and a seek forward is not caught up (at most a frame's
-        // worth of steps, as for a stall).
-        m_player->tick(wallSeconds);
-        const double position = m_player->position();
-        m_session.advanceBy(std::max(0.0, position - m_lastMusicPosition));
-        m_lastMusicPosition = position;
+    if (m_player && m_music) {
+        // With music open, its clock drives the painting: paused music holds
+        // the robots, a seek moves the painter (GuiSession::advanceMusic).
+        m_session.advanceMusic(m_player->position());
     } else {
         m_session.advance(wallSeconds);
     }

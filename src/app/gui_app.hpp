@@ -12,8 +12,10 @@
 #include "swarmpaint/app/gui.hpp"
 #include "swarmpaint/render/canvas_texture.hpp"
 
-#include <future>
+#include "swarmpaint/app/music_loader.hpp"
+
 #include <memory>
+#include <optional>
 
 namespace swarmpaint::app {
 
@@ -43,8 +45,15 @@ private:
     // The music's commands; false when `c` is not one of them.
     bool applyMusicCommand(const Command& c);
     void syncMusic();
-    // Takes over a player whose file finished decoding.
+    // Takes over a piece whose loading finished.
     void pollMusicLoad();
+public:
+    // Plays `music` (its audio moves into the player) and paints it from 0 s.
+    // Returns a notice. Also used by HeadlessUi::openMusic.
+    std::string installMusic(LoadedMusic music);
+    // The player of the piece open, or null.
+    AudioPlayer* player() { return m_music ? m_player.get() : nullptr; }
+private:
 
     GuiSession m_session;
     UiState m_state;
@@ -56,12 +65,10 @@ private:
     WidgetRects m_widgets;
     std::vector<Command> m_commands;
     bool m_soundDevice = false;
-    std::unique_ptr<AudioPlayer> m_player;
-    double m_lastMusicPosition = 0.0;   // seconds, the music's position at the last frame
+    MusicLoader m_loader;                    // reads and analyses on a worker thread
+    std::unique_ptr<AudioPlayer> m_player;   // made with the first piece
+    std::optional<LoadedMusic> m_music;      // the piece playing (its analysis; the audio is in the player)
     std::string m_pendingMusic;
-    // A file being decoded on a worker thread, so the window keeps drawing.
-    std::string m_loadingPath;
-    std::future<std::unique_ptr<AudioPlayer>> m_loading;
 };
 
 }  // namespace swarmpaint::app

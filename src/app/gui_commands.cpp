@@ -221,7 +221,9 @@ int runScreenshot(const ScreenshotOptions& o) {
         if (!std::filesystem::is_directory(dir, ec)) throw InputError(o.out, "", "the folder " + dir.string() + " does not exist");
     }
     HeadlessUi ui(std::move(scenario), o.width, o.height, true);
+    if (o.music) ui.openMusic(*o.music);
     ui.session().runUntil(o.seconds);
+    ui.seekMusic(ui.session().sim().time());
     // ImGui sizes new windows over their first frames; three frames settle the layout.
     for (int i = 0; i < 3; ++i) ui.frame(0.0);
     const canvas::Image8 image = ui.screenshot();

@@ -41,12 +41,43 @@ void rememberRecent(std::vector<std::string>& recent, const std::string& path) {
 
 GuiSession::GuiSession(sim::Scenario scenario) : m_base(scenario), m_scenario(std::move(scenario)) {
     sim::validate(m_scenario);
+    m_userL = m_scenario.L;
     rebuild();
+}
+
+void GuiSession::setMusic(mapping::MusicPainter painter) {
+    m_painter = std::move(painter);
+    m_centre.reset();
+    m_pressed = false;
+    m_scenario.L = m_userL;
+    rebuild();
+}
+
+int GuiSession::advanceMusic(double musicSeconds) {
+    if (!m_painter) return advance(0.0);
+    const double dt = m_scenario.dt;
+    if (!(musicSeconds >= m_musicTime)) {
+        // A seek back: the painter replays its events from the new time on.
+        m_musicTime = std::max(0.0, musicSeconds);
+        m_accumulator = 0.0;
+        return 0;
+    }
+    if (musicSeconds - m_musicTime > m_maxSteps * dt) {
+        // A seek forward (or a long stall): paint the last stretch only.
+        m_musicTime = musicSeconds - m_maxSteps * dt;
+        m_accumulator = 0.0;
+    }
+    if (m_paused) {
+        m_musicTime = musicSeconds;
+        return 0;
+    }
+    return advanceBy(musicSeconds - m_musicTime - m_accumulator);
 }
 
 void GuiSession::rebuild() {
     m_sim = std::make_unique<sim::Simulation>(m_scenario);
     m_accumulator = 0.0;
+    m_musicTime = 0.0;
     m_dirty.assign(m_scenario.robots.size(), canvas::PixelRect{});
     m_fullDirty = true;
     ++m_generation;
@@ -56,14 +87,16 @@ std::string GuiSession::apply(const Command& c) {
     using Kind = Command::Kind;
     // Live values the simulation holds; a restart keeps them unless a preset brings its own.
     auto keepLive = [&](sim::Scenario& s) {
-        s.L = m_sim->scenario().L;
+        s.L = m_userL;
         s.trailWidth = m_sim->scenario().trailWidth;
         s.mode = m_scenario.mode;
     };
     switch (c.kind) {
     case Kind::SetL:
         if (!(c.value > 0.0) || !std::isfinite(c.value)) return "L must be > 0 metres";
-        m_sim->setL(c.value);
+        m_userL = c.value;
+        // With music the tempo scales the user's L; either way it acts from the next step.
+        m_sim->setL(m_painter ? m_painter->effectiveL(m_userL) : m_userL);
         return {};
     case Kind::SetTrailWidth:
         if (!(c.value >= 0.0) || !std::isfinite(c.value)) return "w must be >= 0";
@@ -110,6 +143,7 @@ std::string GuiSession::apply(const Command& c) {
             sim::applySetup(s, sim::loadSetup(c.number));
             sim::validate(s);
             m_scenario = s;
+            m_userL = s.L;
         } catch (const InputError& e) {
             return std::string("setup ") + std::to_string(c.number) + ": " + e.what();
         }
@@ -141,17 +175,25 @@ std::string GuiSession::apply(const Command& c) {
     case Kind::PressCentre:
         m_pressed = true;
         m_centre = c.point;
+        if (m_painter) m_painter->holdCentre(c.point, m_hold == HoldMode::UntilNextChord);
         return {};
     case Kind::MoveCentre:
-        if (m_pressed) m_centre = c.point;
+        if (m_pressed) {
+            m_centre = c.point;
+            if (m_painter) m_painter->holdCentre(c.point, m_hold == HoldMode::UntilNextChord);
+        }
         return {};
     case Kind::ReleaseCentre:
         m_pressed = false;
-        if (m_hold == HoldMode::UntilReleased) m_centre.reset();
+        if (m_hold == HoldMode::UntilReleased) {
+            m_centre.reset();
+            if (m_painter) m_painter->releaseCentre();
+        }
         return {};
     case Kind::LetGoCentre:
         m_pressed = false;
         m_centre.reset();
+        if (m_painter) m_painter->releaseCentre();
         return {};
     case Kind::OpenScenario: {
         if (c.text.empty()) return "open: type a scenario file name first";
@@ -159,6 +201,7 @@ std::string GuiSession::apply(const Command& c) {
             sim::Scenario s = sim::loadScenario(c.text);
             m_base = s;
             m_scenario = std::move(s);
+            m_userL = m_scenario.L;
         } catch (const InputError& e) {
             return std::string("open failed: ") + e.what();
         } catch (const std::exception& e) {
@@ -188,7 +231,16 @@ void GuiSession::stepOnce() {
     // every step (the scenario's own, moved while a centre is held). Until
     // then the simulation reads its keyframes itself: a GUI run nobody
     // touches paints what `swarmpaint simulate` paints.
-    if (m_centre || m_sim->externalDensities()) {
+    if (m_painter) {
+        // The music: the painter's densities and tempo-scaled L at the music's time.
+        m_painter->update(m_musicTime);
+        m_painter->densities(m_field);
+        m_sim->setDensities(m_field);
+        m_sim->setL(m_painter->effectiveL(m_userL));
+        m_musicTime += m_scenario.dt;
+        // The painter lets go by itself at a chord change (HoldMode::UntilNextChord).
+        if (!m_pressed && !m_painter->state().centreHeld) m_centre.reset();
+    } else if (m_centre || m_sim->externalDensities()) {
         m_scenario.densitiesAt(m_sim->time(), m_field);
         if (m_centre) m_field = centredAt(m_field, *m_centre);
         m_sim->setDensities(m_field);

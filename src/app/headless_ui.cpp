@@ -1,6 +1,8 @@
 #include "swarmpaint/app/gui.hpp"
 
 #include "gui_app.hpp"
+#include "swarmpaint/app/audio_player.hpp"
+#include "swarmpaint/app/music_run.hpp"
 #include "swarmpaint/render/imgui_renderer.hpp"
 #include "swarmpaint/render/offscreen_context.hpp"
 
@@ -71,6 +73,20 @@ void HeadlessUi::frame(double wallSeconds, const InjectedInput& input, const Fra
     m_impl->app->frame(wallSeconds, stats);
     ImGui::Render();
     if (m_impl->renderer) m_impl->renderer->render(m_impl->width, m_impl->height);
+}
+
+void HeadlessUi::openMusic(const std::string& path) {
+    m_impl->makeCurrent();
+    MusicLoadOptions options;
+    options.keepAudio = true;
+    options.viaAudio = true;   // MIDI through the synth, as the window does
+    m_impl->app->state().message = m_impl->app->installMusic(loadMusic(path, options));
+    m_impl->app->player()->pause();
+    m_impl->app->player()->seek(0.0);
+}
+
+void HeadlessUi::seekMusic(double seconds) {
+    if (AudioPlayer* p = m_impl->app->player()) p->seek(seconds);
 }
 
 canvas::Image8 HeadlessUi::screenshot() const {

@@ -332,7 +332,7 @@ TEST(GuiInteraction, DroppedScenariosOpenAndAreRemembered) {
 
 }  // namespace
 
-#include "swarmpaint/music/audio.hpp"
+#include "swarmpaint/music/chord.hpp"
 
 #include <chrono>
 #include <thread>
@@ -341,59 +341,87 @@ namespace {
 
 using namespace swarmpaint;
 
-TEST(GuiMusic, TheMusicClockDrivesThePainting) {
-    const auto dir = swarmpaint::testing::scratchDir("gui-music");
-    // Two seconds of a quiet 440 Hz tone.
-    std::vector<float> tone(88200);
-    for (std::size_t i = 0; i < tone.size(); ++i) tone[i] = 0.1f * static_cast<float>(std::sin(2.0 * 3.14159265358979 * 440.0 * double(i) / 44100.0));
-    const std::string wav = (dir / "tone.wav").string();
-    music::writeWav(wav, tone, 44100.0);
+std::string demoMusic() { return (std::filesystem::path(SWARMPAINT_TEST_SOURCE_DIR) / ".." / "assets" / "music" / "lament-a-minor.mid").string(); }
 
+TEST(GuiMusic, ThePieceDrivesDensitiesLAndThePanels) {
     // Tall enough for the Music section to be on screen (a click needs it visible).
     app::HeadlessUi ui(shortScenario(), kWidth, 1400, false);
+    ui.openMusic(demoMusic());
     ui.frame(0.0);
-    // Files decode on a worker thread: frames go on until it is done.
+    ASSERT_TRUE(ui.state().music.available);
+    EXPECT_TRUE(ui.state().music.loaded);
+    EXPECT_FALSE(ui.state().music.playing);   // headless: paused until a frame or a seek says otherwise
+    EXPECT_FALSE(ui.state().music.timeline.empty());
+    EXPECT_EQ(ui.session().sim().stepIndex(), 0);
+
+    // The player's position is the clock: two seconds of music, two seconds painted
+    // (a jump forward paints its last 0.25 s).
+    ui.seekMusic(0.2);
+    ui.frame(0.0);
+    EXPECT_EQ(ui.session().sim().stepIndex(), 20);
+    EXPECT_NEAR(ui.session().musicTime(), 0.2, 1e-9);
+    ui.seekMusic(2.0);
+    ui.frame(0.0);
+    EXPECT_EQ(ui.session().sim().stepIndex(), 20 + ui.session().maxStepsPerAdvance());
+    EXPECT_NEAR(ui.session().musicTime(), 2.0, 1e-9);
+    // A seek back paints nothing; the painter replays from there.
+    ui.seekMusic(1.0);
+    ui.frame(0.0);
+    EXPECT_EQ(ui.session().sim().stepIndex(), 20 + ui.session().maxStepsPerAdvance());
+    EXPECT_NEAR(ui.session().musicTime(), 1.0, 1e-9);
+
+    // The densities and L are the painter's.
+    const auto* painter = ui.session().painter();
+    ASSERT_NE(painter, nullptr);
+    coverage::DensityField expected;
+    painter->densities(expected);
+    const auto a = app::densityMassCentre(expected), b = app::densityMassCentre(ui.session().sim().densities());
+    ASSERT_TRUE(a && b);
+    EXPECT_NEAR(a->x(), b->x(), 1e-9);
+    EXPECT_DOUBLE_EQ(ui.session().sim().scenario().L, painter->effectiveL(ui.session().userL()));
+    // The panel shows what is painted.
+    ASSERT_TRUE(painter->state().chord);
+    EXPECT_EQ(ui.state().music.chord, music::toHarte(painter->state().chord->chord));
+    EXPECT_EQ(ui.state().music.emotions.size(), painter->state().emotions.size());
+    EXPECT_GT(ui.state().music.tempoBpm, 0.0);
+}
+
+TEST(GuiMusic, AClickHoldsThePaintersCentre) {
+    app::HeadlessUi ui(shortScenario(), kWidth, kHeight, false);
+    ui.openMusic(demoMusic());
+    ui.frame(0.0);
+    const Rect area = ui.session().sim().scenario().canvas;
+    const Vec2 target(5.0, 15.0);
+    ui.frame(0.0, at(canvasPoint(ui, target, area), false));
+    ui.frame(0.0, at(canvasPoint(ui, target, area), true));
+    ui.seekMusic(0.5);
+    ui.frame(0.0, at(canvasPoint(ui, target, area), true));
+    EXPECT_TRUE(ui.session().painter()->state().centreHeld);
+    EXPECT_NEAR(ui.session().painter()->state().centre.x(), target.x(), 0.05);
+    ui.frame(0.0, at(canvasPoint(ui, target, area), false));   // released: the painter follows the music again
+    ui.seekMusic(0.6);
+    ui.frame(0.0);
+    EXPECT_FALSE(ui.session().painter()->state().centreHeld);
+}
+
+TEST(GuiMusic, DroppedMusicLoadsOnAWorkerThread) {
+    app::HeadlessUi ui(shortScenario(), kWidth, kHeight, false);
+    ui.frame(0.0);
     auto untilLoaded = [&ui] {
-        for (int i = 0; i < 500 && (ui.frame(0.0), ui.state().music.loading); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        for (int i = 0; i < 1000 && (ui.frame(0.0), ui.state().music.loading); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        ui.frame(0.0);
     };
-    ui.state().scenario.dropped = {(dir / "missing.ogg").string()};
+    ui.state().scenario.dropped = {"/no/such/piece.ogg"};   // not JSON: music
     ui.frame(0.0);
     untilLoaded();
     EXPECT_NE(ui.state().message.find("open failed"), std::string::npos) << ui.state().message;
     EXPECT_FALSE(ui.state().music.loaded);
-
-    ui.state().scenario.dropped = {wav};   // a dropped file that is not JSON is music
+    ui.state().scenario.dropped = {demoMusic()};
     ui.frame(0.0);
-    EXPECT_TRUE(ui.state().music.loading || ui.state().music.loaded);
+    EXPECT_TRUE(ui.state().music.loading);
     untilLoaded();
-    ASSERT_TRUE(ui.state().music.loaded) << ui.state().message;
-    EXPECT_TRUE(ui.state().music.playing);
-    EXPECT_NEAR(ui.state().music.durationSeconds, 2.0, 1e-9);
-    for (int i = 0; i < 30; ++i) ui.frame(1.0 / 60.0);   // half a second of music
-    EXPECT_NEAR(ui.state().music.positionSeconds, 0.5, 1e-3);
-    EXPECT_NEAR(ui.session().sim().time(), 0.5, 0.011);
-
-    // Paused music holds the robots.
-    const auto play = ui.widgets().at("play music").centre();
-    ui.frame(0.0, {.mouse = play});
-    ui.frame(0.0, {.mouse = play, .leftDown = true});
-    ui.frame(0.0, {.mouse = play});
-    EXPECT_FALSE(ui.state().music.playing);
-    const long long steps = ui.session().sim().stepIndex();
-    for (int i = 0; i < 10; ++i) ui.frame(1.0 / 60.0);
-    EXPECT_EQ(ui.session().sim().stepIndex(), steps);
-
-    // To the end: the music stops, and so does the painting.
-    ui.frame(0.0, {.mouse = play});
-    ui.frame(0.0, {.mouse = play, .leftDown = true});
-    ui.frame(0.0, {.mouse = play});
-    EXPECT_TRUE(ui.state().music.playing);
-    for (int i = 0; i < 120; ++i) ui.frame(1.0 / 60.0);
-    EXPECT_FALSE(ui.state().music.playing);
-    EXPECT_NEAR(ui.state().music.positionSeconds, 2.0, 1e-9);
-    const long long atEnd = ui.session().sim().stepIndex();
-    ui.frame(0.5);
-    EXPECT_EQ(ui.session().sim().stepIndex(), atEnd);
+    EXPECT_TRUE(ui.state().music.loaded) << ui.state().message;
+    EXPECT_TRUE(ui.state().music.available);
 }
 
 }  // namespace

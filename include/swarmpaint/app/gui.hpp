@@ -9,6 +9,7 @@
 // The GLFW window (runGui) and `swarmpaint screenshot` are thin loops over
 // these. ImGui is not thread-safe: everything here runs on the UI thread.
 
+#include "swarmpaint/mapping/music_painter.hpp"
 #include "swarmpaint/render/overlay_options.hpp"
 #include "swarmpaint/sim/scenario.hpp"
 #include "swarmpaint/sim/simulation.hpp"
@@ -67,13 +68,21 @@ struct MusicUiState {
     double positionSeconds = 0.0;
     double durationSeconds = 0.0;
     std::vector<EmotionSwatch> emotions;
-    struct Segment { double start = 0.0, end = 0.0; std::string chord; };
-    std::vector<Segment> timeline;  // the piece's chords, for the timeline and the chord wheel
+    struct Segment {
+        double start = 0.0, end = 0.0;   // s
+        std::string chord;               // Harte label
+        Cmy colour{};                    // the mix of its function's first emotion
+    };
+    std::vector<Segment> timeline;  // the piece's chords, for the timeline
+    std::optional<music::Chord> currentChord;   // for the chord wheel
+    std::string title;              // the piece's file name
+    std::string loadStage;          // "reading", "analysing", ... while loading
+    double loadProgress = 0.0;      // 0..1 of that stage
 
     // Playback (GuiApp copies its AudioPlayer's state here every frame).
     std::string audioPath;          // the text field
     bool loaded = false;            // a file is open
-    bool loading = false;           // a file is being decoded (on a worker thread)
+    bool loading = false;           // a file is being read and analysed (on a worker thread)
     bool playing = false;
     std::string playerNotice;       // e.g. "no sound device: the music plays silently"
 };
@@ -158,6 +167,19 @@ public:
     int advance(double wallSeconds);
     // The same with simulated seconds (no speed factor): the music's clock.
     int advanceBy(double simulatedSeconds);
+    // Music: from now on the mapping's painter gives the densities and L
+    // (the tempo scales the user's L), on the music's clock. Starts a new
+    // painting at music time 0.
+    void setMusic(mapping::MusicPainter painter);
+    const mapping::MusicPainter* painter() const { return m_painter ? &*m_painter : nullptr; }
+    // Steps up to `musicSeconds` of music (the player's position): a seek
+    // back steps nothing and the painter replays from there; a jump forward
+    // paints at most maxStepsPerAdvance() steps of it, ending at the new time.
+    int advanceMusic(double musicSeconds);
+    // The music time the painter is at (s).
+    double musicTime() const { return m_musicTime; }
+    // L as the user set it (metres); with music the tempo scales it.
+    double userL() const { return m_userL; }
     // Steps until sim().time() >= seconds (screenshots).
     void runUntil(double seconds);
     bool paused() const { return m_paused; }
@@ -195,6 +217,9 @@ private:
     std::vector<canvas::PixelRect> m_dirty;
     bool m_fullDirty = true;
     int m_generation = 0;
+    std::optional<mapping::MusicPainter> m_painter;
+    double m_musicTime = 0.0;       // s, where the next step paints in the music
+    double m_userL = 1.0;           // metres
 };
 
 // Panel logic without ImGui (panel_swarm.cpp), tested with no GPU.
@@ -247,6 +272,12 @@ public:
     // accumulator, the panels, their commands, the drawing. ImGui sees a
     // fixed 1/60 s frame time.
     void frame(double wallSeconds, const InjectedInput& input = {}, const FrameStats& stats = {});
+    // Reads and analyses a music file now (blocking, for screenshots and
+    // tests) and paints it from music time 0, silently and paused (frames
+    // then decide its time: seekMusic, or the Play button). Throws InputError.
+    void openMusic(const std::string& path);
+    // Moves the open piece's player to `seconds`, keeping play / pause.
+    void seekMusic(double seconds);
     // The last frame as sRGB (gpu only; throws std::logic_error without).
     canvas::Image8 screenshot() const;
 
