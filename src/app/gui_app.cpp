@@ -210,7 +210,7 @@ void GuiApp::frame(double wallSeconds, const FrameStats& stats) {
         // The order an artist reaches for them: live parameters and music
         // first, the swarm editor and the file list lower down.
         drawPaintingPanel(ctx);
-        drawMusicPanel(ctx);   // HOOK: the music panels
+        drawMusicPanel(ctx);
         drawOverlaysPanel(ctx);
         drawSwarmPanel(ctx);
         drawScenarioPanel(ctx);

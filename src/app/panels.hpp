@@ -4,10 +4,9 @@
 // through ctx.push(Command); it never changes the simulation itself, so the
 // simulation changes only through the user's input, between frames.
 //
-// HOOK for the music panels (issue 4): add panel_chord.cpp, panel_key.cpp,
-// panel_emotions.cpp, panel_tempo.cpp, panel_chord_wheel.cpp,
-// panel_timeline.cpp with the same signature, reading ctx.state.music, and
-// call them from drawMusicPanel (panel_music.cpp) or GuiApp::drawPanels.
+// More music panels (a larger chord wheel, a tempo curve, ...) go in their
+// own panel_<name>.cpp with the same signature, reading ctx.state.music, and
+// are called from drawMusicPanel (panel_music.cpp) or GuiApp::frame.
 
 #include "swarmpaint/app/gui.hpp"
 #include "swarmpaint/render/overlays.hpp"

@@ -51,16 +51,17 @@ struct ViewState {
     HoldMode hold = HoldMode::UntilReleased;
 };
 
-// [Music panels] HOOK for the mapping module (issue 4): the analysis thread
-// publishes a MusicState ("latest wins"); the UI copies it here once per
-// frame and panel_music.cpp draws it. Empty until music is wired in.
+// [Music panel] the piece and what the mapping paints of it now: GuiApp
+// fills it once a frame from its AudioPlayer and the session's MusicPainter,
+// panel_music.cpp draws it. (A live analysis thread would publish into the
+// same fields.)
 struct EmotionSwatch {
     std::string name;               // Plutchik emotion
-    double weight = 0.0;            // 0..1
+    double weight = 0.0;            // 0..1, how far the cross-fade to this chord has come
     Cmy colour{};                   // its pigment mix
 };
 struct MusicUiState {
-    bool available = false;         // false: the panel says music is not connected yet
+    bool available = false;         // a piece paints (its chord, key, ... are set)
     std::string chord;              // Harte label, "C:maj"
     std::string key;                // "A:min"
     std::string function;           // "tonic", "dominant", ...
@@ -187,7 +188,8 @@ public:
 
     // The held density centre (metres), if any.
     std::optional<Vec2> heldCentre() const { return m_centre; }
-    // HOOK for the music: a chord change lets go of a centre held UntilNextChord.
+    // HOOK for a live chord event without the painter: a chord change lets go
+    // of a centre held UntilNextChord. (With music the painter does it itself.)
     void onChordChange();
 
     // Canvas pixels painted since the last call, per robot and step batch;
