@@ -132,16 +132,19 @@ emotions its harmonic function has in KEY (default "C major").
 
 const char* const kGuiUsage = R"(Usage: swarmpaint gui [SCENARIO.json] [options]
 
-Opens the artist's window on a scenario (default: the bundled demo). Click or
-drag on the canvas to move the colour densities; L and w act at once.
-Needs a display (under no display, use 'swarmpaint screenshot').
+Opens the artist's window on a scenario (default: the bundled demo) and a
+piece of music (default, when neither a scenario nor --music is given: the
+bundled Bach prelude). Click or drag on the canvas to move the colour
+densities; L and w act at once. Needs a display (under no display, use
+'swarmpaint screenshot').
 
 Options:
   --setup N|FILE      robots, L and w from the paper's setup N (1-13) or a setup file
   --config FILE       settings file (default: $XDG_CONFIG_HOME/swarmpaint/settings.json,
                       else ~/.config/swarmpaint/settings.json; the layout goes beside it)
-  --music FILE        play an audio file (WAV, FLAC, OGG, MP3, ...); the painting follows its
-                      clock (no sound card: it plays silently, with a notice)
+  --music FILE        paint a piece (audio: WAV, FLAC, OGG, MP3, ...; or MIDI, played through
+                      the synth); the painting follows its clock (no sound card: silent, with a notice)
+  --no-music          the scenario's own densities, no piece
   --bench-frames N    draw N frames as fast as possible, print frames per second, quit
 )";
 
@@ -519,6 +522,8 @@ int guiCommand(const std::vector<std::string>& args) {
             o.config = w.value();
         } else if (arg == "--music") {
             o.music = w.value();
+        } else if (arg == "--no-music") {
+            o.noMusic = true;
         } else if (arg == "--bench-frames") {
             o.benchFrames = static_cast<int>(parseInteger(arg, w.value(), 1, 1000000));
         } else if (w.isOption()) {
@@ -528,6 +533,7 @@ int guiCommand(const std::vector<std::string>& args) {
         }
     }
     o.scenarioPath = optionalSingle(positional, "gui");
+    if (o.noMusic && o.music) usageError("gui: --music and --no-music together");
     return runGui(o);
 }
 

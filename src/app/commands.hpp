@@ -116,7 +116,8 @@ struct GuiOptions {
     std::optional<std::string> scenarioPath;   // default: the bundled demo
     std::optional<std::string> setup;          // number or file
     std::optional<std::string> config;         // settings file instead of the XDG one
-    std::optional<std::string> music;          // an audio file to play from the start
+    std::optional<std::string> music;          // a piece to paint from the start
+    bool noMusic = false;                      // --no-music: the scenario's densities, no bundled piece
     std::optional<int> benchFrames;            // draw this many frames, print the rate, quit
 };
 

@@ -136,9 +136,16 @@ int runGui(const GuiOptions& o) {
         app.state().view = settings.view;
         app.state().scenario.recent = settings.recent;
         if (o.scenarioPath) rememberRecent(app.state().scenario.recent, std::filesystem::absolute(*o.scenarioPath).string());
-        if (o.music) {
-            app.state().music.audioPath = *o.music;
-            app.requestMusic(*o.music);
+        // The bundled demo piece plays when nothing else is asked for.
+        std::optional<std::string> music = o.music;
+        if (!music && !o.noMusic && !o.scenarioPath) {
+            std::error_code ec;
+            const auto demo = sim::assetDir() / "music" / "bach-prelude-c-major-bwv846.mid";
+            if (std::filesystem::exists(demo, ec)) music = demo.string();
+        }
+        if (music) {
+            app.state().music.audioPath = *music;
+            app.requestMusic(*music);
         }
         g_dropTarget = &app.state();
         glfwSetDropCallback(window, onDrop);

@@ -38,6 +38,18 @@ TEST(Gl, GuiScreenshotMatchesGolden) {
     EXPECT_TRUE(swarmpaint::testing::matchesGolden(image, "gui_short", 24, 0.01));
 }
 
+TEST(Gl, MusicWindowMatchesGolden) {
+    // The bundled lament through the synth and the analysis, 4 s in: the
+    // Music panel with chord, key, function, emotions, wheel and timeline.
+    app::HeadlessUi ui(shortScenario(), 960, 700, true);
+    ui.openMusic((std::filesystem::path(SWARMPAINT_TEST_SOURCE_DIR) / ".." / "assets" / "music" / "lament-a-minor.mid").string());
+    ui.session().runUntil(4.0);
+    ui.seekMusic(4.0);
+    ui.state().message.clear();   // it names the file's absolute path, which depends on the checkout
+    for (int i = 0; i < 3; ++i) ui.frame(0.0);
+    EXPECT_TRUE(swarmpaint::testing::matchesGolden(ui.screenshot(), "gui_music", 24, 0.01));
+}
+
 TEST(Gl, CanvasOnScreenShowsThePainting) {
     // The canvas fills its widget: the screenshot's pixel at a painted spot
     // has the painting's colour (within filtering), a blank spot is paper.
