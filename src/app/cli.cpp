@@ -28,8 +28,8 @@ Usage:
   swarmpaint synth MIDI --out FILE.wav          play a MIDI file through the built-in piano synth
   swarmpaint wheel --out FILE.png [--key K]     draw the chord wheel: where each chord paints, in which colours
   swarmpaint setups                             list the paper's 13 robot setups (Table I)
-  swarmpaint gui [SCENARIO.json] [options]      the artist's window: paint live, click to move the colours
-  swarmpaint screenshot [SCENARIO.json] --out ui.png   the window drawn off-screen (no display needed)
+  swarmpaint gui [SCENARIO.json|MUSIC] [options]   the artist's window: paint live, click to move the colours
+  swarmpaint screenshot [SCENARIO.json|MUSIC] --out ui.png   the window drawn off-screen (no display needed)
   swarmpaint help [COMMAND]                     this text, or a command's options
   swarmpaint --version
 
@@ -130,7 +130,7 @@ each chord at its place on the circle of fifths, coloured by the mix of the
 emotions its harmonic function has in KEY (default "C major").
 )";
 
-const char* const kGuiUsage = R"(Usage: swarmpaint gui [SCENARIO.json] [options]
+const char* const kGuiUsage = R"(Usage: swarmpaint gui [SCENARIO.json | MUSIC] [options]
 
 Opens the artist's window on a scenario (default: the bundled demo) and a
 piece of music (default, when neither a scenario nor --music is given: the
@@ -148,7 +148,7 @@ Options:
   --bench-frames N    draw N frames as fast as possible, print frames per second, quit
 )";
 
-const char* const kScreenshotUsage = R"(Usage: swarmpaint screenshot [SCENARIO.json] --out ui.png [options]
+const char* const kScreenshotUsage = R"(Usage: swarmpaint screenshot [SCENARIO.json | MUSIC] --out ui.png [options]
 
 Draws the whole window (canvas and panels) off-screen with OSMesa after a
 number of simulated seconds; no display and no GPU needed.
@@ -504,7 +504,21 @@ std::pair<int, int> parseSize(const std::string& option, const std::string& text
 
 std::optional<std::string> optionalSingle(const std::vector<std::string>& positional, const std::string& command) {
     if (positional.empty()) return std::nullopt;
-    return ArgWalker::single(positional, command, "SCENARIO.json");
+    return ArgWalker::single(positional, command, "SCENARIO.json or MUSIC file");
+}
+
+// gui and screenshot take one file: a scenario (.json) or a piece of music.
+void sortFileArgument(const std::optional<std::string>& file, std::optional<std::string>& scenario,
+                      std::optional<std::string>& music, const std::string& command) {
+    if (!file) return;
+    const bool json = file->size() >= 5 && file->compare(file->size() - 5, 5, ".json") == 0;
+    if (json) {
+        scenario = file;
+    } else if (music) {
+        usageError(command + ": '" + *file + "' is not a scenario (.json) and --music is given too");
+    } else {
+        music = file;
+    }
 }
 
 int guiCommand(const std::vector<std::string>& args) {
@@ -532,7 +546,7 @@ int guiCommand(const std::vector<std::string>& args) {
             positional.push_back(arg);
         }
     }
-    o.scenarioPath = optionalSingle(positional, "gui");
+    sortFileArgument(optionalSingle(positional, "gui"), o.scenarioPath, o.music, "gui");
     if (o.noMusic && o.music) usageError("gui: --music and --no-music together");
     return runGui(o);
 }
@@ -569,7 +583,7 @@ int screenshotCommand(const std::vector<std::string>& args) {
         }
     }
     if (!haveOut || o.out.empty()) usageError("screenshot: --out FILE is required (see 'swarmpaint help screenshot')");
-    o.scenarioPath = optionalSingle(positional, "screenshot");
+    sortFileArgument(optionalSingle(positional, "screenshot"), o.scenarioPath, o.music, "screenshot");
     return runScreenshot(o);
 }
 
