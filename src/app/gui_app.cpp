@@ -83,6 +83,7 @@ std::string GuiApp::installMusic(LoadedMusic music) {
     m.title = m_music->title;
     m.key = music::toString(m_music->analysis.globalKey);
     rememberRecent(m_state.scenario.recent, path);
+    if (!m_soundDevice) return "playing " + path + " (silent, off-screen)";
     return "playing " + path + (m_player->output() == AudioPlayer::Output::Silent ? " (" + m_player->notice() + ")" : "");
 }
 
@@ -110,7 +111,8 @@ void GuiApp::syncMusic() {
     m.playing = m.loaded && m_player->playing();
     m.positionSeconds = m.loaded ? m_player->position() : 0.0;
     m.durationSeconds = m.loaded ? m_player->duration() : 0.0;
-    m.playerNotice = m.loaded ? m_player->notice() : std::string();
+    // Off-screen windows never ask for a sound card: say so in their own words.
+    m.playerNotice = !m.loaded ? std::string() : m_soundDevice ? m_player->notice() : "silent (off-screen: no sound card used)";
     const mapping::MusicPainter* painter = m_session.painter();
     m.available = painter != nullptr;
     if (!painter) return;
