@@ -50,6 +50,10 @@ bool GuiApp::applyMusicCommand(const Command& c) {
             m_player->play();
         }
         return true;
+    case Kind::SetVolume:
+        m_state.music.volume = std::clamp(c.value, 0.0, 1.0);
+        if (m_player) m_player->setVolume(m_state.music.volume);
+        return true;
     default:
         return false;
     }
@@ -60,6 +64,7 @@ std::string GuiApp::installMusic(LoadedMusic music) {
                                   m_session.scenario().canvas);
     painter.setMusic(music.analysis);
     if (!m_player) m_player = std::make_unique<AudioPlayer>(m_soundDevice);
+    m_player->setVolume(m_state.music.volume);
     m_player->load(std::move(music.audio), music::kAnalysisRate);
     music.audio.clear();
     const std::string path = music.path;

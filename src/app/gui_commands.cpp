@@ -135,6 +135,7 @@ int runGui(const GuiOptions& o) {
         GuiApp app(std::move(scenario), true, /*soundDevice=*/true);
         app.state().view = settings.view;
         app.state().scenario.recent = settings.recent;
+        app.state().music.volume = settings.volume;
         if (o.scenarioPath) rememberRecent(app.state().scenario.recent, std::filesystem::absolute(*o.scenarioPath).string());
         // The bundled demo piece plays when nothing else is asked for.
         std::optional<std::string> music = o.music;
@@ -198,6 +199,7 @@ int runGui(const GuiOptions& o) {
         g_dropTarget = nullptr;
         settings.view = app.state().view;
         settings.recent = app.state().scenario.recent;
+        settings.volume = app.state().music.volume;
         settings.savePath = app.state().painting.savePath;
         settings.speed = app.session().speed();
         glfwGetWindowSize(window, &settings.windowWidth, &settings.windowHeight);

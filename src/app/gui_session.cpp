@@ -216,6 +216,7 @@ std::string GuiSession::apply(const Command& c) {
     case Kind::PlayPause:
     case Kind::SeekMusic:
     case Kind::RestartMusic:
+    case Kind::SetVolume:
         // The music belongs to the window (GuiApp), not to the simulation.
         return {};
     }

@@ -55,6 +55,8 @@ GuiSettings loadSettings(const std::filesystem::path& path, bool strict, std::st
         s.speed = j.value("speed", s.speed);
         if (!(s.speed >= 0.05 && s.speed <= 20.0)) throw InputError(path.string(), "speed", "must be between 0.05 and 20");
         s.savePath = j.value("save_path", s.savePath);
+        s.volume = j.value("volume", s.volume);
+        if (!(s.volume >= 0.0 && s.volume <= 1.0)) throw InputError(path.string(), "volume", "must be between 0 and 1");
         if (j.contains("recent")) {
             for (const auto& r : j.at("recent")) {
                 if (s.recent.size() < kMaxRecent) s.recent.push_back(r.get<std::string>());
@@ -91,6 +93,7 @@ bool saveSettings(const std::filesystem::path& path, const GuiSettings& s, std::
     j["hold"] = s.view.hold == HoldMode::UntilNextChord ? "until_next_chord" : "until_released";
     j["speed"] = s.speed;
     j["save_path"] = s.savePath;
+    j["volume"] = s.volume;
     j["recent"] = s.recent;
     j["window_width"] = s.windowWidth;
     j["window_height"] = s.windowHeight;

@@ -22,7 +22,8 @@ struct GuiSettings {
     std::string savePath = "painting.png";
     int windowWidth = 1280;     // pixels
     int windowHeight = 800;     // pixels
-    std::vector<std::string> recent;   // scenario files, most recent first
+    std::vector<std::string> recent;   // scenario and music files, most recent first
+    double volume = 0.8;               // music output gain, 0..1
 };
 
 struct SettingsPaths {

@@ -106,7 +106,15 @@ void drawMusicPanel(PanelContext& ctx) {
             ctx.push({.kind = Command::Kind::SeekMusic, .value = position});
         }
         ctx.record("seek");
-        if (!m.playerNotice.empty()) ImGui::TextDisabled("%s", m.playerNotice.c_str());
+        if (!m.playerNotice.empty()) {
+            ImGui::TextDisabled("%s", m.playerNotice.c_str());
+        } else {
+            const double none = 0.0, full = 1.0;
+            double volume = m.volume;
+            if (ImGui::SliderScalar("volume", ImGuiDataType_Double, &volume, &none, &full, "%.2f")) {
+                ctx.push({.kind = Command::Kind::SetVolume, .value = volume});
+            }
+        }
     }
 
     if (!m.available) {

@@ -288,6 +288,7 @@ TEST(GuiSettings, RoundTripAndBrokenFiles) {
     s.view.hold = app::HoldMode::UntilNextChord;
     s.speed = 2.0;
     s.recent = {"/a.json", "/b.json"};
+    s.volume = 0.3;
     s.windowWidth = 1400;
     std::string error;
     ASSERT_TRUE(app::saveSettings(dir / "sub" / "settings.json", s, &error)) << error;
@@ -297,6 +298,7 @@ TEST(GuiSettings, RoundTripAndBrokenFiles) {
     EXPECT_EQ(back.view.hold, app::HoldMode::UntilNextChord);
     EXPECT_DOUBLE_EQ(back.speed, 2.0);
     EXPECT_EQ(back.recent, s.recent);
+    EXPECT_DOUBLE_EQ(back.volume, 0.3);
     EXPECT_EQ(back.windowWidth, 1400);
     // Missing: defaults, no fuss.
     EXPECT_DOUBLE_EQ(app::loadSettings(dir / "none.json", true, nullptr).speed, 1.0);

@@ -86,6 +86,7 @@ struct MusicUiState {
     bool loading = false;           // a file is being read and analysed (on a worker thread)
     bool playing = false;
     std::string playerNotice;       // e.g. "no sound device: the music plays silently"
+    double volume = 0.8;            // output gain, 0..1
 };
 
 // [Scenario panel] which scenario is open, and the ones opened before.
@@ -130,6 +131,7 @@ struct Command {
         PlayPause,      // the music
         SeekMusic,      // value: seconds (the painting never rewinds: it carries on from where it is)
         RestartMusic,   // back to 0 s and play
+        SetVolume,      // value: output gain 0..1
     };
     Kind kind = Kind::SetPaused;
     double value = 0.0;
