@@ -68,7 +68,9 @@ int GuiSession::advanceMusic(double musicSeconds) {
         m_accumulator = 0.0;
     }
     if (m_paused) {
+        // The robots wait; the music (and so the painter) goes on.
         m_musicTime = musicSeconds;
+        m_accumulator = 0.0;
         return 0;
     }
     return advanceBy(musicSeconds - m_musicTime - m_accumulator);
