@@ -56,30 +56,31 @@ void GuiSession::setMusic(mapping::MusicPainter painter) {
 int GuiSession::advanceMusic(double musicSeconds) {
     if (!m_painter) return advance(0.0);
     const double dt = m_scenario.dt;
-    if (!(musicSeconds >= m_musicTime)) {
-        // A seek back: the painter replays its events from the new time on.
-        m_musicTime = std::max(0.0, musicSeconds);
+    auto jumpTo = [&](double t) {
+        m_musicBase = t;
+        m_musicSteps = 0;
         m_accumulator = 0.0;
+    };
+    if (!(musicSeconds >= musicTime())) {
+        // A seek back: the painter replays its events from the new time on.
+        jumpTo(std::max(0.0, musicSeconds));
         return 0;
     }
-    if (musicSeconds - m_musicTime > m_maxSteps * dt) {
-        // A seek forward (or a long stall): paint the last stretch only.
-        m_musicTime = musicSeconds - m_maxSteps * dt;
-        m_accumulator = 0.0;
-    }
+    // A seek forward (or a long stall): paint the last stretch only.
+    if (musicSeconds - musicTime() > m_maxSteps * dt) jumpTo(musicSeconds - m_maxSteps * dt);
     if (m_paused) {
         // The robots wait; the music (and so the painter) goes on.
-        m_musicTime = musicSeconds;
-        m_accumulator = 0.0;
+        jumpTo(musicSeconds);
         return 0;
     }
-    return advanceBy(musicSeconds - m_musicTime - m_accumulator);
+    return advanceBy(musicSeconds - musicTime() - m_accumulator);
 }
 
 void GuiSession::rebuild() {
     m_sim = std::make_unique<sim::Simulation>(m_scenario);
     m_accumulator = 0.0;
-    m_musicTime = 0.0;
+    m_musicBase = 0.0;
+    m_musicSteps = 0;
     m_dirty.assign(m_scenario.robots.size(), canvas::PixelRect{});
     m_fullDirty = true;
     ++m_generation;
@@ -236,11 +237,11 @@ void GuiSession::stepOnce() {
     // touches paints what `swarmpaint simulate` paints.
     if (m_painter) {
         // The music: the painter's densities and tempo-scaled L at the music's time.
-        m_painter->update(m_musicTime);
+        m_painter->update(musicTime());
         m_painter->densities(m_field);
         m_sim->setDensities(m_field);
         m_sim->setL(m_painter->effectiveL(m_userL));
-        m_musicTime += m_scenario.dt;
+        ++m_musicSteps;
         // The painter lets go by itself at a chord change (HoldMode::UntilNextChord).
         if (!m_pressed && !m_painter->state().centreHeld) m_centre.reset();
     } else if (m_centre || m_sim->externalDensities()) {

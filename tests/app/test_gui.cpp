@@ -334,7 +334,10 @@ TEST(GuiInteraction, DroppedScenariosOpenAndAreRemembered) {
 
 }  // namespace
 
+#include "swarmpaint/app/music_run.hpp"
+#include "swarmpaint/mapping/palette.hpp"
 #include "swarmpaint/music/chord.hpp"
+#include "swarmpaint/sim/assets.hpp"
 
 #include <chrono>
 #include <thread>
@@ -386,6 +389,32 @@ TEST(GuiMusic, ThePieceDrivesDensitiesLAndThePanels) {
     EXPECT_EQ(ui.state().music.chord, music::toHarte(painter->state().chord->chord));
     EXPECT_EQ(ui.state().music.emotions.size(), painter->state().emotions.size());
     EXPECT_GT(ui.state().music.tempoBpm, 0.0);
+}
+
+TEST(GuiMusic, UntouchedWindowPaintsWhatRenderPaints) {
+    // The window's music clock in uneven frames (none longer than 0.25 s)
+    // against MusicRun, the driver of `swarmpaint render`: the same steps at
+    // the same music times, so the same robots and pixels, bit for bit.
+    app::HeadlessUi ui(shortScenario(), kWidth, kHeight, false);
+    ui.openMusic(demoMusic());
+    const double frames[] = {0.016, 0.033, 0.007, 0.2, 0.016};
+    double t = 0.0;
+    for (int i = 0; i < 60; ++i) {
+        t += frames[i % 5];
+        ui.seekMusic(t);
+        ui.frame(0.0);
+    }
+    app::MusicLoadOptions options;
+    options.viaAudio = true;
+    const app::LoadedMusic music = app::loadMusic(demoMusic(), options);
+    mapping::MusicPainter painter(mapping::MappingSettings{},
+                                  mapping::loadPalette(sim::assetPath("palettes/plutchik.json").string()),
+                                  shortScenario().canvas);
+    painter.setMusic(music.analysis);
+    app::MusicRun run(shortScenario(), painter);
+    while (run.simulation().stepIndex() < ui.session().sim().stepIndex()) run.step();
+    EXPECT_GT(run.simulation().stepIndex(), 300);   // 3.3 s of music
+    EXPECT_EQ(run.simulation().stateDigest(), ui.session().sim().stateDigest());
 }
 
 TEST(GuiMusic, AClickHoldsThePaintersCentre) {

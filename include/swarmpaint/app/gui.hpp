@@ -180,7 +180,9 @@ public:
     // paints at most maxStepsPerAdvance() steps of it, ending at the new time.
     int advanceMusic(double musicSeconds);
     // The music time the painter is at (s).
-    double musicTime() const { return m_musicTime; }
+    // base + steps * dt, the same expression as Simulation::time(): a piece
+    // played through without seeks paints what MusicRun (`swarmpaint render`) paints.
+    double musicTime() const { return m_musicBase + static_cast<double>(m_musicSteps) * m_scenario.dt; }
     // L as the user set it (metres); with music the tempo scales it.
     double userL() const { return m_userL; }
     // Steps until sim().time() >= seconds (screenshots).
@@ -222,7 +224,8 @@ private:
     bool m_fullDirty = true;
     int m_generation = 0;
     std::optional<mapping::MusicPainter> m_painter;
-    double m_musicTime = 0.0;       // s, where the next step paints in the music
+    double m_musicBase = 0.0;       // s, the music time of the last jump (start, seek)
+    long long m_musicSteps = 0;     // steps painted since then
     double m_userL = 1.0;           // metres
 };
 
