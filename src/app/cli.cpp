@@ -232,17 +232,33 @@ private:
     bool m_hasValue = false;
 };
 
+// A command's arguments, walked once: --help / -h prints `usage` and returns
+// false (the command then exits 0); `take` handles the option `w` stands on
+// and returns false for one it does not know, which is an error naming the
+// command; everything else is positional.
+bool walkArguments(const std::vector<std::string>& args, const std::string& command, const char* usage,
+                   std::vector<std::string>& positional, const std::function<bool(ArgWalker&)>& take) {
+    ArgWalker w(args, command);
+    while (w.next()) {
+        const std::string& arg = w.arg();
+        if (arg == "--help" || arg == "-h") {
+            std::fputs(usage, stdout);
+            return false;
+        }
+        if (take(w)) continue;
+        if (w.isOption()) w.unknown();
+        positional.push_back(arg);
+    }
+    return true;
+}
+
 int simulateCommand(const std::vector<std::string>& args) {
     SimulateOptions o;
     std::vector<std::string> positional;
-    ArgWalker w(args, "simulate");
-    while (w.next()) {
+    const bool go = walkArguments(args, "simulate", kSimulateUsage, positional, [&](ArgWalker& w) {
         const std::string& arg = w.arg();
         auto take = [&] { return w.value(); };
-        if (arg == "--help" || arg == "-h") {
-            std::fputs(kSimulateUsage, stdout);
-            return kExitOk;
-        } else if (arg == "--out" || arg == "-o") {
+        if (arg == "--out" || arg == "-o") {
             o.out = take();
         } else if (arg == "--seconds") {
             const double s = parseDouble(arg, take());
@@ -270,12 +286,12 @@ int simulateCommand(const std::vector<std::string>& args) {
             o.traceEvery = static_cast<int>(parseInteger(arg, take(), 1, 1000000));
         } else if (arg == "--quiet" || arg == "-q") {
             o.quiet = true;
-        } else if (w.isOption()) {
-            w.unknown();
         } else {
-            positional.push_back(arg);
+            return false;
         }
-    }
+        return true;
+    });
+    if (!go) return kExitOk;
     o.scenarioPath = ArgWalker::single(positional, "simulate", "SCENARIO.json");
     return runSimulate(o);
 }
@@ -283,14 +299,10 @@ int simulateCommand(const std::vector<std::string>& args) {
 int analyzeCommand(const std::vector<std::string>& args) {
     AnalyzeOptions o;
     std::vector<std::string> positional;
-    ArgWalker w(args, "analyze");
-    while (w.next()) {
+    const bool go = walkArguments(args, "analyze", kAnalyzeUsage, positional, [&](ArgWalker& w) {
         const std::string& arg = w.arg();
         auto take = [&] { return w.value(); };
-        if (arg == "--help" || arg == "-h") {
-            std::fputs(kAnalyzeUsage, stdout);
-            return kExitOk;
-        } else if (arg == "--lab") {
+        if (arg == "--lab") {
             o.lab = take();
         } else if (arg == "--json") {
             o.json = take();
@@ -302,12 +314,12 @@ int analyzeCommand(const std::vector<std::string>& args) {
             o.lagSeconds = lag;
         } else if (arg == "--quiet" || arg == "-q") {
             o.quiet = true;
-        } else if (w.isOption()) {
-            w.unknown();
         } else {
-            positional.push_back(arg);
+            return false;
         }
-    }
+        return true;
+    });
+    if (!go) return kExitOk;
     o.path = ArgWalker::single(positional, "analyze", "FILE");
     return runAnalyze(o);
 }
@@ -358,13 +370,9 @@ bool takePaintOption(ArgWalker& w, MusicPaintOptions& o) {
 int renderCommand(const std::vector<std::string>& args) {
     RenderOptions o;
     std::vector<std::string> positional;
-    ArgWalker w(args, "render");
-    while (w.next()) {
+    const bool go = walkArguments(args, "render", kRenderUsage, positional, [&](ArgWalker& w) {
         const std::string& arg = w.arg();
-        if (arg == "--help" || arg == "-h") {
-            std::fputs(kRenderUsage, stdout);
-            return kExitOk;
-        } else if (takePaintOption(w, o.paint)) {
+        if (takePaintOption(w, o.paint)) {
         } else if (arg == "--out" || arg == "-o") {
             o.out = w.value();
         } else if (arg == "--trace") {
@@ -379,12 +387,12 @@ int renderCommand(const std::vector<std::string>& args) {
         } else if (arg == "--fps") {
             o.videoFps = parseDouble(arg, w.value());
             if (o.videoFps < 1.0 || o.videoFps > 120.0) usageError("--fps: must be between 1 and 120");
-        } else if (w.isOption()) {
-            w.unknown();
         } else {
-            positional.push_back(arg);
+            return false;
         }
-    }
+        return true;
+    });
+    if (!go) return kExitOk;
     o.paint.musicPath = ArgWalker::single(positional, "render", "MUSIC file");
     return runRender(o);
 }
@@ -412,13 +420,9 @@ std::vector<int> parseSetupList(const std::string& text) {
 int galleryCommand(const std::vector<std::string>& args) {
     GalleryOptions o;
     std::vector<std::string> positional;
-    ArgWalker w(args, "gallery");
-    while (w.next()) {
+    const bool go = walkArguments(args, "gallery", kGalleryUsage, positional, [&](ArgWalker& w) {
         const std::string& arg = w.arg();
-        if (arg == "--help" || arg == "-h") {
-            std::fputs(kGalleryUsage, stdout);
-            return kExitOk;
-        } else if (arg == "--setup" || arg == "--size") {
+        if (arg == "--setup" || arg == "--size") {
             usageError(arg + ": gallery paints several setups; use --setups LIST and --tile PIXELS");
         } else if (takePaintOption(w, o.paint)) {
         } else if (arg == "--out" || arg == "-o") {
@@ -429,12 +433,12 @@ int galleryCommand(const std::vector<std::string>& args) {
             o.tilePx = static_cast<int>(parseInteger(arg, w.value(), 64, 2048));
         } else if (arg == "--columns") {
             o.columns = static_cast<int>(parseInteger(arg, w.value(), 1, 13));
-        } else if (w.isOption()) {
-            w.unknown();
         } else {
-            positional.push_back(arg);
+            return false;
         }
-    }
+        return true;
+    });
+    if (!go) return kExitOk;
     o.paint.musicPath = ArgWalker::single(positional, "gallery", "MUSIC file");
     return runGallery(o);
 }
@@ -443,22 +447,18 @@ int synthCommand(const std::vector<std::string>& args) {
     SynthCommandOptions o;
     std::vector<std::string> positional;
     std::optional<std::string> out;
-    ArgWalker w(args, "synth");
-    while (w.next()) {
+    const bool go = walkArguments(args, "synth", kSynthUsage, positional, [&](ArgWalker& w) {
         const std::string& arg = w.arg();
-        if (arg == "--help" || arg == "-h") {
-            std::fputs(kSynthUsage, stdout);
-            return kExitOk;
-        } else if (arg == "--out" || arg == "-o") {
+        if (arg == "--out" || arg == "-o") {
             out = w.value();
         } else if (arg == "--quiet" || arg == "-q") {
             o.quiet = true;
-        } else if (w.isOption()) {
-            w.unknown();
         } else {
-            positional.push_back(arg);
+            return false;
         }
-    }
+        return true;
+    });
+    if (!go) return kExitOk;
     o.midiPath = ArgWalker::single(positional, "synth", "MIDI file");
     if (!out) usageError("synth: --out FILE.wav is required");
     o.out = *out;
@@ -468,13 +468,10 @@ int synthCommand(const std::vector<std::string>& args) {
 int wheelCommand(const std::vector<std::string>& args) {
     WheelOptions o;
     std::optional<std::string> out;
-    ArgWalker w(args, "wheel");
-    while (w.next()) {
+    std::vector<std::string> positional;
+    const bool go = walkArguments(args, "wheel", kWheelUsage, positional, [&](ArgWalker& w) {
         const std::string& arg = w.arg();
-        if (arg == "--help" || arg == "-h") {
-            std::fputs(kWheelUsage, stdout);
-            return kExitOk;
-        } else if (arg == "--out" || arg == "-o") {
+        if (arg == "--out" || arg == "-o") {
             out = w.value();
         } else if (arg == "--key") {
             o.key = w.value();
@@ -482,12 +479,13 @@ int wheelCommand(const std::vector<std::string>& args) {
             o.sizePx = static_cast<int>(parseInteger(arg, w.value(), 200, 4096));
         } else if (arg == "--mapping") {
             o.mappingFile = w.value();
-        } else if (w.isOption()) {
-            w.unknown();
         } else {
-            usageError("wheel: takes no file argument (got '" + arg + "'); use --out FILE.png");
+            return false;
         }
-    }
+        return true;
+    });
+    if (!go) return kExitOk;
+    if (!positional.empty()) usageError("wheel: takes no file argument (got '" + positional[0] + "'); use --out FILE.png");
     if (!out) usageError("wheel: --out FILE.png is required");
     o.out = *out;
     return runWheel(o);
@@ -524,13 +522,9 @@ void sortFileArgument(const std::optional<std::string>& file, std::optional<std:
 int guiCommand(const std::vector<std::string>& args) {
     GuiOptions o;
     std::vector<std::string> positional;
-    ArgWalker w(args, "gui");
-    while (w.next()) {
+    const bool go = walkArguments(args, "gui", kGuiUsage, positional, [&](ArgWalker& w) {
         const std::string& arg = w.arg();
-        if (arg == "--help" || arg == "-h") {
-            std::fputs(kGuiUsage, stdout);
-            return kExitOk;
-        } else if (arg == "--setup") {
+        if (arg == "--setup") {
             o.setup = w.value();
         } else if (arg == "--config") {
             o.config = w.value();
@@ -540,12 +534,12 @@ int guiCommand(const std::vector<std::string>& args) {
             o.noMusic = true;
         } else if (arg == "--bench-frames") {
             o.benchFrames = static_cast<int>(parseInteger(arg, w.value(), 1, 1000000));
-        } else if (w.isOption()) {
-            w.unknown();
         } else {
-            positional.push_back(arg);
+            return false;
         }
-    }
+        return true;
+    });
+    if (!go) return kExitOk;
     sortFileArgument(optionalSingle(positional, "gui"), o.scenarioPath, o.music, "gui");
     if (o.noMusic && o.music) usageError("gui: --music and --no-music together");
     return runGui(o);
@@ -554,14 +548,10 @@ int guiCommand(const std::vector<std::string>& args) {
 int screenshotCommand(const std::vector<std::string>& args) {
     ScreenshotOptions o;
     std::vector<std::string> positional;
-    ArgWalker w(args, "screenshot");
     bool haveOut = false;
-    while (w.next()) {
+    const bool go = walkArguments(args, "screenshot", kScreenshotUsage, positional, [&](ArgWalker& w) {
         const std::string& arg = w.arg();
-        if (arg == "--help" || arg == "-h") {
-            std::fputs(kScreenshotUsage, stdout);
-            return kExitOk;
-        } else if (arg == "--out" || arg == "-o") {
+        if (arg == "--out" || arg == "-o") {
             o.out = w.value();
             haveOut = true;
         } else if (arg == "--setup") {
@@ -576,12 +566,12 @@ int screenshotCommand(const std::vector<std::string>& args) {
             o.music = w.value();
         } else if (arg == "--bench-frames") {
             o.benchFrames = static_cast<int>(parseInteger(arg, w.value(), 1, 1000000));
-        } else if (w.isOption()) {
-            w.unknown();
         } else {
-            positional.push_back(arg);
+            return false;
         }
-    }
+        return true;
+    });
+    if (!go) return kExitOk;
     if (!haveOut || o.out.empty()) usageError("screenshot: --out FILE is required (see 'swarmpaint help screenshot')");
     sortFileArgument(optionalSingle(positional, "screenshot"), o.scenarioPath, o.music, "screenshot");
     return runScreenshot(o);
