@@ -146,6 +146,13 @@ Options:
                       the synth); the painting follows its clock (no sound card: silent, with a notice)
   --no-music          the scenario's own densities, no piece
   --bench-frames N    draw N frames as fast as possible, print frames per second, quit
+  --kiosk             gallery kiosk: full screen, the painting only, a playlist played
+                      forever, each painting saved when its piece ends
+  --playlist FOLDER   kiosk: the music files of FOLDER, by name (default: the bundled
+                      pieces; --music FILE plays just that one)
+  --save-to FOLDER    kiosk: where the paintings go (default: $XDG_DATA_HOME/swarmpaint/kiosk,
+                      else ~/.local/share/swarmpaint/kiosk)
+  --windowed          kiosk in a window instead of the whole screen
 )";
 
 const char* const kScreenshotUsage = R"(Usage: swarmpaint screenshot [SCENARIO.json | MUSIC] --out ui.png [options]
@@ -532,6 +539,14 @@ int guiCommand(const std::vector<std::string>& args) {
             o.music = w.value();
         } else if (arg == "--no-music") {
             o.noMusic = true;
+        } else if (arg == "--kiosk") {
+            o.kiosk = true;
+        } else if (arg == "--playlist") {
+            o.playlist = w.value();
+        } else if (arg == "--save-to") {
+            o.saveTo = w.value();
+        } else if (arg == "--windowed") {
+            o.windowed = true;
         } else if (arg == "--bench-frames") {
             o.benchFrames = static_cast<int>(parseInteger(arg, w.value(), 1, 1000000));
         } else {
@@ -542,6 +557,9 @@ int guiCommand(const std::vector<std::string>& args) {
     if (!go) return kExitOk;
     sortFileArgument(optionalSingle(positional, "gui"), o.scenarioPath, o.music, "gui");
     if (o.noMusic && o.music) usageError("gui: --music and --no-music together");
+    if (!o.kiosk && (o.playlist || o.saveTo || o.windowed)) usageError("gui: --playlist, --save-to and --windowed go with --kiosk");
+    if (o.kiosk && o.noMusic) usageError("gui: a kiosk plays music; --no-music does not go with --kiosk");
+    if (o.kiosk && o.playlist && o.music) usageError("gui: --kiosk takes --playlist FOLDER or --music FILE, not both");
     return runGui(o);
 }
 

@@ -119,6 +119,10 @@ struct GuiOptions {
     std::optional<std::string> music;          // a piece to paint from the start
     bool noMusic = false;                      // --no-music: the scenario's densities, no bundled piece
     std::optional<int> benchFrames;            // draw this many frames, print the rate, quit
+    bool kiosk = false;                        // the gallery kiosk (kiosk.hpp)
+    std::optional<std::string> playlist;       // kiosk: a folder of music (default: the bundled pieces)
+    std::optional<std::string> saveTo;         // kiosk: where paintings go (default: defaultKioskDir())
+    bool windowed = false;                     // kiosk: a window instead of the whole screen
 };
 
 struct ScreenshotOptions {

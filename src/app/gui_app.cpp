@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 
 namespace swarmpaint::app {
 
@@ -94,15 +95,102 @@ std::string GuiApp::installMusic(LoadedMusic music) {
 
 void GuiApp::pollMusicLoad() {
     if (m_loader.busy()) return;
+    bool failed = false;
     if (auto music = m_loader.takeResult()) {
         try {
             m_state.message = installMusic(std::move(*music));
+            m_kioskFailures = 0;
+            m_kioskSaved = false;
         } catch (const std::exception& e) {
             m_state.message = std::string("open failed: ") + e.what();
+            failed = true;
         }
     } else if (auto error = m_loader.takeError()) {
         m_state.message = "open failed: " + *error;
+        failed = true;
     }
+    if (failed && m_kiosk) {
+        // Skip the piece; give up only when none of the playlist plays.
+        if (++m_kioskFailures >= m_kiosk->playlist.size()) {
+            m_kioskGaveUp = true;
+            m_state.message = "kiosk: none of the " + std::to_string(m_kiosk->playlist.size()) +
+                              " pieces could be played (last: " + m_state.message + ")";
+        } else {
+            kioskNext();
+        }
+    }
+}
+
+void GuiApp::setKiosk(KioskOptions options) {
+    if (options.playlist.empty()) throw InputError("gui: --kiosk needs at least one piece to play");
+    std::error_code ec;
+    std::filesystem::create_directories(options.saveDir, ec);
+    if (!std::filesystem::is_directory(options.saveDir, ec)) {
+        throw InputError(options.saveDir.string(), "", "cannot make the folder for the kiosk's paintings");
+    }
+    m_kiosk = std::move(options);
+    m_kioskIndex = 0;
+    m_kioskStarted = false;
+}
+
+void GuiApp::kioskNext() {
+    m_kioskIndex = (m_kioskIndex + 1) % m_kiosk->playlist.size();
+    m_kioskSaved = false;
+    m_kioskShown = 0.0;
+    requestMusic(m_kiosk->playlist[m_kioskIndex]);
+}
+
+void GuiApp::kioskFrame(double wallSeconds) {
+    if (!m_kiosk || m_kioskGaveUp || m_loader.busy() || !m_pendingMusic.empty()) return;
+    if (!m_kioskStarted) {
+        m_kioskStarted = true;
+        requestMusic(m_kiosk->playlist[m_kioskIndex]);
+        return;
+    }
+    if (!m_player || !m_music || !m_player->finished()) return;
+    if (!m_kioskSaved) {
+        // The piece has ended: keep the painting before anything else happens to it.
+        const auto path = m_kiosk->saveDir / kioskPaintingName(m_kioskPaintings + 1, m_music->path);
+        m_state.message = m_session.apply({.kind = Command::Kind::Save, .text = path.string()});
+        if (m_state.message.rfind("saved", 0) == 0) ++m_kioskPaintings;
+        m_kioskSaved = true;
+        m_kioskShown = 0.0;
+        return;
+    }
+    m_kioskShown += wallSeconds;
+    if (m_kioskShown >= m_kiosk->showSeconds) kioskNext();
+}
+
+void GuiApp::drawKioskCaption(const ImVec2& display) {
+    const MusicUiState& m = m_state.music;
+    // Top left: clear of the canvas's own pointer label at the bottom.
+    (void)display;
+    ImGui::SetNextWindowPos(ImVec2(12.0f, 12.0f), ImGuiCond_Always);
+    ImGui::SetNextWindowBgAlpha(0.55f);
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                   ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoInputs;
+    if (ImGui::Begin("Kiosk caption", nullptr, flags)) {
+        if (m_kioskGaveUp) {
+            ImGui::TextUnformatted(m_state.message.c_str());
+        } else if (m.loading || !m.loaded) {
+            ImGui::Text("next: %s", std::filesystem::path(m_kiosk->playlist[m_kioskIndex]).filename().c_str());
+        } else {
+            ImGui::Text("%s   %s", m.title.c_str(), m.key.c_str());
+            ImGui::Text("%s  %s", m.chord.c_str(), m.function.c_str());
+            for (const auto& e : m.emotions) {
+                const ImVec4 colour(static_cast<float>(1.0 - e.colour[0]), static_cast<float>(1.0 - e.colour[1]),
+                                    static_cast<float>(1.0 - e.colour[2]), 1.0f);
+                ImGui::ColorButton(e.name.c_str(), colour, ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
+                ImGui::SameLine();
+                ImGui::TextUnformatted(e.name.c_str());
+                ImGui::SameLine();
+            }
+            ImGui::NewLine();
+            if (m_player && m_player->finished()) ImGui::TextUnformatted("finished: the painting is saved");
+        }
+    }
+    ImGui::End();
 }
 
 void GuiApp::syncMusic() {
@@ -185,6 +273,7 @@ void GuiApp::updateTextures() {
 
 void GuiApp::frame(double wallSeconds, const FrameStats& stats) {
     pollMusicLoad();
+    kioskFrame(wallSeconds);
     if (m_player && m_music) {
         // With music open, its clock drives the painting: paused music holds
         // the robots, a seek moves the painter (GuiSession::advanceMusic).
@@ -208,8 +297,22 @@ void GuiApp::frame(double wallSeconds, const FrameStats& stats) {
         images.canvas = m_canvasTexture->id();
         images.heatmap = m_heatmapStep >= 0 ? m_heatmapTexture->id() : 0;
     }
-    drawCanvasPanel(ctx, layout, images);
+    if (m_kiosk) {
+        // The painting fills the screen; visitors may still call the colours with a click.
+        layout.canvasPos = ImVec2(0, 0);
+        layout.canvasSize = ImGui::GetIO().DisplaySize;
+        layout.cond = ImGuiCond_Always;
+        layout.bareCanvas = true;
+        drawCanvasPanel(ctx, layout, images);
+        drawKioskCaption(ImGui::GetIO().DisplaySize);
+    } else {
+        drawCanvasPanel(ctx, layout, images);
+        drawControls(ctx, layout);
+    }
+    finishFrame();
+}
 
+void GuiApp::drawControls(PanelContext& ctx, const PanelLayout& layout) {
     ImGui::SetNextWindowPos(layout.controlsPos, layout.cond);
     ImGui::SetNextWindowSize(layout.controlsSize, layout.cond);
     if (ImGui::Begin("Controls", nullptr, ImGuiWindowFlags_NoCollapse)) {
@@ -225,13 +328,15 @@ void GuiApp::frame(double wallSeconds, const FrameStats& stats) {
     }
     ImGui::End();
     drawStatusPanel(ctx, layout);
+}
 
+void GuiApp::finishFrame() {
     if (!m_pendingMusic.empty()) {
         m_commands.push_back({.kind = Command::Kind::OpenAudio, .text = m_pendingMusic});
         m_pendingMusic.clear();
     }
-    // Space pauses and runs, unless a text field has the keyboard.
-    if (!ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false)) {
+    // Space pauses and runs, unless a text field has the keyboard (a kiosk never pauses).
+    if (!m_kiosk && !ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false)) {
         m_state.painting.paused = !m_session.paused();
         m_commands.push_back({.kind = Command::Kind::SetPaused, .flag = m_state.painting.paused});
     }

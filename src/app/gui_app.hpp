@@ -12,6 +12,7 @@
 #include "swarmpaint/app/gui.hpp"
 #include "swarmpaint/render/canvas_texture.hpp"
 
+#include "swarmpaint/app/kiosk.hpp"
 #include "swarmpaint/app/music_loader.hpp"
 
 #include <memory>
@@ -34,6 +35,13 @@ public:
 
     // Opens `path` as music at the end of the next frame (a bad file gives a notice).
     void requestMusic(const std::string& path) { m_pendingMusic = path; }
+
+    // Kiosk mode (kiosk.hpp): the playlist plays forever, each painting saved
+    // when its piece ends; only the canvas and a caption are drawn. Creates
+    // the save folder; throws InputError when it cannot.
+    void setKiosk(KioskOptions options);
+    bool kiosk() const { return m_kiosk.has_value(); }
+    int kioskPaintings() const { return m_kioskPaintings; }
 
     GuiSession& session() { return m_session; }
     UiState& state() { return m_state; }
@@ -69,6 +77,22 @@ private:
     std::unique_ptr<AudioPlayer> m_player;   // made with the first piece
     std::optional<LoadedMusic> m_music;      // the piece playing (its analysis; the audio is in the player)
     std::string m_pendingMusic;
+
+    // Kiosk: which piece, what is done with it.
+    void drawControls(PanelContext& ctx, const PanelLayout& layout);
+    // Queued file opens, Space, then every command of the frame.
+    void finishFrame();
+    void kioskFrame(double wallSeconds);
+    void kioskNext();
+    void drawKioskCaption(const ImVec2& display);
+    std::optional<KioskOptions> m_kiosk;
+    std::size_t m_kioskIndex = 0;      // the piece playing or loading
+    int m_kioskPaintings = 0;          // paintings saved so far
+    std::size_t m_kioskFailures = 0;   // pieces in a row that could not be played
+    bool m_kioskStarted = false;
+    bool m_kioskSaved = false;         // the piece playing has been saved
+    bool m_kioskGaveUp = false;
+    double m_kioskShown = 0.0;         // s the finished painting has been on show
 };
 
 }  // namespace swarmpaint::app

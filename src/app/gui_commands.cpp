@@ -6,6 +6,7 @@
 #include "gui_app.hpp"
 #include "gui_settings.hpp"
 #include "swarmpaint/app/gui.hpp"
+#include "swarmpaint/app/kiosk.hpp"
 #include "swarmpaint/core/error.hpp"
 #include "swarmpaint/render/gl_loader.hpp"
 #include "swarmpaint/render/imgui_renderer.hpp"
@@ -83,6 +84,18 @@ int runGui(const GuiOptions& o) {
     if ((display == nullptr || display[0] == '\0') && (wayland == nullptr || wayland[0] == '\0')) throw InputError(kNoDisplay);
 
     sim::Scenario scenario = loadGuiScenario(o.scenarioPath, o.setup);
+    // The kiosk's playlist and folder are checked before a window opens.
+    std::optional<KioskOptions> kiosk;
+    if (o.kiosk) {
+        KioskOptions k;
+        if (o.music) {
+            k.playlist = {*o.music};
+        } else {
+            k.playlist = musicFilesIn(o.playlist ? std::filesystem::path(*o.playlist) : sim::assetDir() / "music");
+        }
+        k.saveDir = o.saveTo ? std::filesystem::path(*o.saveTo) : defaultKioskDir();
+        kiosk = std::move(k);
+    }
     const auto paths = settingsPaths(o.config);
     GuiSettings settings;
     if (paths) {
@@ -105,7 +118,16 @@ int runGui(const GuiOptions& o) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    GLFWwindow* window = glfwCreateWindow(settings.windowWidth, settings.windowHeight, "swarmpaint", nullptr, nullptr);
+    // A kiosk takes the whole primary screen, unless asked for a window.
+    GLFWmonitor* fullScreen = kiosk && !o.windowed ? glfwGetPrimaryMonitor() : nullptr;
+    int windowWidth = settings.windowWidth, windowHeight = settings.windowHeight;
+    if (fullScreen != nullptr) {
+        if (const GLFWvidmode* mode = glfwGetVideoMode(fullScreen)) {
+            windowWidth = mode->width;
+            windowHeight = mode->height;
+        }
+    }
+    GLFWwindow* window = glfwCreateWindow(windowWidth, windowHeight, "swarmpaint", fullScreen, nullptr);
     if (window == nullptr) {
         glfwTerminate();
         throw InputError("gui: this display gives no OpenGL 3.3 core window; try 'swarmpaint screenshot --out ui.png'");
@@ -144,7 +166,9 @@ int runGui(const GuiOptions& o) {
             const auto demo = sim::assetDir() / "music" / "bach-prelude-c-major-bwv846.mid";
             if (std::filesystem::exists(demo, ec)) music = demo.string();
         }
-        if (music) {
+        if (kiosk) {
+            app.setKiosk(std::move(*kiosk));
+        } else if (music) {
             app.state().music.audioPath = *music;
             app.requestMusic(*music);
         }
@@ -202,7 +226,8 @@ int runGui(const GuiOptions& o) {
         settings.volume = app.state().music.volume;
         settings.savePath = app.state().painting.savePath;
         settings.speed = app.session().speed();
-        glfwGetWindowSize(window, &settings.windowWidth, &settings.windowHeight);
+        if (fullScreen == nullptr) glfwGetWindowSize(window, &settings.windowWidth, &settings.windowHeight);
+        if (app.kiosk()) std::printf("kiosk: %d paintings saved\n", app.kioskPaintings());
     } catch (...) {
         g_dropTarget = nullptr;
         ImGui_ImplGlfw_Shutdown();

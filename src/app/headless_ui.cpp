@@ -89,6 +89,9 @@ void HeadlessUi::seekMusic(double seconds) {
     if (AudioPlayer* p = m_impl->app->player()) p->seek(seconds);
 }
 
+void HeadlessUi::setKiosk(KioskOptions options) { m_impl->app->setKiosk(std::move(options)); }
+int HeadlessUi::kioskPaintings() const { return m_impl->app->kioskPaintings(); }
+
 canvas::Image8 HeadlessUi::screenshot() const {
     if (!m_impl->gl) throw std::logic_error("HeadlessUi::screenshot needs gpu = true");
     return m_impl->gl->readPixels();

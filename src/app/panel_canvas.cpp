@@ -42,10 +42,11 @@ void drawCanvasPanel(PanelContext& ctx, const PanelLayout& layout, const CanvasI
     ImGui::SetNextWindowPos(layout.canvasPos, layout.cond);
     ImGui::SetNextWindowSize(layout.canvasSize, layout.cond);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(6, 6));
-    const bool open = ImGui::Begin("Canvas", nullptr,
-                                   ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoCollapse |
-                                       // The clear colour is the background: one full-size blended layer less.
-                                       ImGuiWindowFlags_NoBackground);
+    ImGuiWindowFlags flags = ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoCollapse |
+                             // The clear colour is the background: one full-size blended layer less.
+                             ImGuiWindowFlags_NoBackground;
+    if (layout.bareCanvas) flags |= ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize;
+    const bool open = ImGui::Begin("Canvas", nullptr, flags);
     ImGui::PopStyleVar();
     if (!open) {
         ImGui::End();

@@ -36,6 +36,7 @@ struct PanelLayout {
     ImVec2 controlsPos, controlsSize;   // the panels, right
     ImVec2 statusPos, statusSize;       // under the panels
     ImGuiCond cond = ImGuiCond_FirstUseEver;   // ImGuiCond_Always when the user resets the layout
+    bool bareCanvas = false;            // the kiosk: no title bar, not movable
 };
 PanelLayout defaultLayout(ImVec2 display);
 

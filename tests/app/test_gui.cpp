@@ -337,6 +337,7 @@ TEST(GuiInteraction, DroppedScenariosOpenAndAreRemembered) {
 #include "swarmpaint/app/music_run.hpp"
 #include "swarmpaint/mapping/palette.hpp"
 #include "swarmpaint/music/chord.hpp"
+#include "swarmpaint/music/midi_file.hpp"
 #include "swarmpaint/sim/assets.hpp"
 
 #include <chrono>
@@ -453,6 +454,63 @@ TEST(GuiMusic, DroppedMusicLoadsOnAWorkerThread) {
     untilLoaded();
     EXPECT_TRUE(ui.state().music.loaded) << ui.state().message;
     EXPECT_TRUE(ui.state().music.available);
+}
+
+// The gallery kiosk: the playlist plays through and wraps, each finished
+// painting is saved, a broken piece is skipped, and a playlist of nothing
+// playable gives up with one notice instead of looping.
+TEST(GuiKiosk, PlaysThePlaylistSavesEachPaintingAndSkipsBrokenPieces) {
+    const auto dir = swarmpaint::testing::scratchDir("gui-kiosk");
+    auto piece = [&](const char* name, std::vector<int> chord) {
+        music::MidiFile m;
+        for (int p : chord) m.notes.push_back({0.0, 0.6, p, 90, 0, 0});
+        m.duration = 0.6;
+        music::writeMidiFile((dir / name).string(), m);
+        return (dir / name).string();
+    };
+    const std::string a = piece("a.mid", {60, 64, 67});
+    { std::ofstream(dir / "b.mid") << "not a MIDI file"; }
+    const std::string c = piece("c.mid", {57, 60, 64});
+    EXPECT_EQ(app::musicFilesIn(dir), (std::vector<std::string>{a, (dir / "b.mid").string(), c}));
+
+    app::HeadlessUi ui(shortScenario(), kWidth, kHeight, false);
+    app::KioskOptions k;
+    k.playlist = app::musicFilesIn(dir);
+    k.saveDir = dir / "paintings";
+    k.showSeconds = 0.1;
+    ui.setKiosk(k);
+    ASSERT_TRUE(std::filesystem::is_directory(k.saveDir));
+    // The silent player keeps wall-clock time: run frames until two paintings
+    // (a, then c after skipping b) and the wrap back to a are done.
+    const auto start = std::chrono::steady_clock::now();
+    bool sawSkip = false;
+    while (ui.kioskPaintings() < 3 && std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
+        ui.frame(1.0 / 60.0);
+        sawSkip = sawSkip || ui.state().message.find("b.mid") != std::string::npos;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    EXPECT_EQ(ui.kioskPaintings(), 3);
+    EXPECT_TRUE(sawSkip);
+    EXPECT_TRUE(std::filesystem::exists(k.saveDir / "0001-a.png"));
+    EXPECT_TRUE(std::filesystem::exists(k.saveDir / "0002-c.png"));
+    EXPECT_TRUE(std::filesystem::exists(k.saveDir / "0003-a.png"));
+    // Each painting shows its own piece's paint.
+    const auto first = canvas::readPng((k.saveDir / "0001-a.png").string());
+    EXPECT_EQ(first.width, ui.session().sim().canvas().spec().widthPx);
+
+    app::HeadlessUi broken(shortScenario(), kWidth, kHeight, false);
+    app::KioskOptions nothing;
+    nothing.playlist = {(dir / "b.mid").string(), (dir / "missing.mid").string()};
+    nothing.saveDir = dir / "none";
+    broken.setKiosk(nothing);
+    for (int i = 0; i < 400 && broken.state().message.find("kiosk: none") == std::string::npos; ++i) {
+        broken.frame(1.0 / 60.0);
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    EXPECT_NE(broken.state().message.find("kiosk: none of the 2 pieces could be played"), std::string::npos)
+        << broken.state().message;
+    EXPECT_EQ(broken.kioskPaintings(), 0);
+    EXPECT_THROW(app::musicFilesIn(dir / "none"), InputError);   // a folder without music
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 // The GLFW window (runGui) and `swarmpaint screenshot` are thin loops over
 // these. ImGui is not thread-safe: everything here runs on the UI thread.
 
+#include "swarmpaint/app/kiosk.hpp"
 #include "swarmpaint/mapping/music_painter.hpp"
 #include "swarmpaint/render/overlay_options.hpp"
 #include "swarmpaint/sim/scenario.hpp"
@@ -285,6 +286,9 @@ public:
     void openMusic(const std::string& path);
     // Moves the open piece's player to `seconds`, keeping play / pause.
     void seekMusic(double seconds);
+    // Runs the window as a gallery kiosk (kiosk.hpp); paintings saved so far.
+    void setKiosk(KioskOptions options);
+    int kioskPaintings() const;
     // The last frame as sRGB (gpu only; throws std::logic_error without).
     canvas::Image8 screenshot() const;
 

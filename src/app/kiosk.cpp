@@ -1,0 +1,45 @@
+#include "swarmpaint/app/kiosk.hpp"
+
+#include "swarmpaint/core/error.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+
+namespace swarmpaint::app {
+
+std::vector<std::string> musicFilesIn(const std::filesystem::path& folder) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec)) throw InputError(folder.string(), "", "is not a folder of music");
+    constexpr std::array<const char*, 10> kExtensions = {".mid", ".midi", ".wav", ".flac", ".ogg",
+                                                         ".mp3", ".opus", ".aiff", ".aif", ".m4a"};
+    std::vector<std::string> files;
+    for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+        if (!it->is_regular_file(ec)) continue;
+        std::string ext = it->path().extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        if (std::find(kExtensions.begin(), kExtensions.end(), ext) != kExtensions.end()) files.push_back(it->path().string());
+    }
+    if (ec) throw InputError(folder.string(), "", "cannot list the folder: " + ec.message());
+    if (files.empty()) throw InputError(folder.string(), "", "holds no music files (.mid, .wav, .flac, .ogg, .mp3, ...)");
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+std::filesystem::path defaultKioskDir() {
+    const char* data = std::getenv("XDG_DATA_HOME");
+    if (data != nullptr && data[0] == '/') return std::filesystem::path(data) / "swarmpaint" / "kiosk";
+    const char* home = std::getenv("HOME");
+    return std::filesystem::path(home != nullptr && home[0] != '\0' ? home : ".") / ".local" / "share" / "swarmpaint" / "kiosk";
+}
+
+std::string kioskPaintingName(int number, const std::string& musicPath) {
+    char prefix[16];
+    std::snprintf(prefix, sizeof prefix, "%04d-", number);
+    return prefix + std::filesystem::path(musicPath).stem().string() + ".png";
+}
+
+}  // namespace swarmpaint::app
