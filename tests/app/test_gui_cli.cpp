@@ -57,7 +57,8 @@ TEST(GuiCli, BadOptionsExitTwo) {
                                    "screenshot --seconds -1 --out a.png", "screenshot --setup 99 --out a.png",
                                    "screenshot --out /no/such/folder/a.png", "gui --bench-frames 0", "gui --frobnicate",
                                    "gui a.json b.json", "gui --music x.mid --no-music",
-                                   "screenshot --music /no/such.mid --out a.png"}) {
+                                   "screenshot --music /no/such.mid --out a.png", "gui --playlist .", "gui --windowed",
+                                   "gui --kiosk --no-music", "gui --kiosk --playlist . --music x.mid"}) {
         const Result r = run(args, dir);
         EXPECT_EQ(r.code, 2) << args << ": " << r.err;
         EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
