@@ -9,6 +9,12 @@ target_compile_definitions(swarmpaint_testing PUBLIC
     SWARMPAINT_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     SWARMPAINT_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 
+# Under the sanitizers, Mesa's own leaks are not ours (tests/lsan.supp).
+set(SWARMPAINT_TEST_ENV "")
+if(SWARMPAINT_SANITIZE)
+    set(SWARMPAINT_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+endif()
+
 # swarmpaint_add_test(NAME LABEL SOURCES... DEPS...) — one GoogleTest executable per module.
 function(swarmpaint_add_test name label)
     cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
@@ -16,7 +22,7 @@ function(swarmpaint_add_test name label)
     target_link_libraries(${name} PRIVATE ${ARG_DEPS} swarmpaint_testing GTest::gtest_main swarmpaint::options)
     gtest_discover_tests(${name}
         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-        PROPERTIES LABELS ${label}
+        PROPERTIES LABELS ${label} ENVIRONMENT "${SWARMPAINT_TEST_ENV}"
         DISCOVERY_TIMEOUT 60)
 endfunction()
 
