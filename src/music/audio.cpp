@@ -16,6 +16,7 @@
 #include <numbers>
 #include <numeric>
 #include <optional>
+#include <dlfcn.h>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -49,6 +50,16 @@ void onAubioMessage(sint_t level, const char_t* message, void* /*data*/) {
     std::fputs(message, stderr);
 }
 
+// aubio's libavcodec backend lets libav print its own diagnostics ("[wav @
+// 0x...] Cannot check for SPDIF", "Format flac detected only with low
+// score") on stderr, which breaks our one-line errors. libav is loaded with
+// aubio when aubio was built with it; it is looked up at run time so that we
+// need neither its headers nor a link dependency. -8 = AV_LOG_QUIET.
+void silenceLibav() {
+    using SetLevel = void (*)(int);
+    if (void* f = ::dlsym(RTLD_DEFAULT, "av_log_set_level")) reinterpret_cast<SetLevel>(f)(-8);
+}
+
 class CaptureAubioErrors {
 public:
     CaptureAubioErrors() {
@@ -56,6 +67,7 @@ public:
         std::call_once(once, [] {
             aubio_log_set_level_function(AUBIO_LOG_ERR, onAubioMessage, nullptr);
             aubio_log_set_level_function(AUBIO_LOG_WRN, onAubioMessage, nullptr);
+            silenceLibav();
         });
         m_previous = t_aubioErrors;
         t_aubioErrors = &m_text;
@@ -96,9 +108,39 @@ struct MatrixDeleter {
 };
 using MatrixPtr = std::unique_ptr<fmat_t, MatrixDeleter>;
 
+// The decoders behind aubio's backends (libmpg123, libsndfile, libav) write
+// their own warnings to stderr while they probe a file that is not theirs
+// ("Cannot read next header, a one-frame stream?"); our error says what is
+// wrong in one line instead. While one lives, file descriptor 2 goes to
+// /dev/null (opening a file takes milliseconds; the CLI is single-threaded
+// then).
+class QuietStderr {
+public:
+    QuietStderr() {
+        std::fflush(stderr);
+        m_saved = ::dup(2);
+        const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+        if (m_saved >= 0 && null >= 0) ::dup2(null, 2);
+        if (null >= 0) ::close(null);
+    }
+    ~QuietStderr() {
+        std::fflush(stderr);
+        if (m_saved >= 0) {
+            ::dup2(m_saved, 2);
+            ::close(m_saved);
+        }
+    }
+    QuietStderr(const QuietStderr&) = delete;
+    QuietStderr& operator=(const QuietStderr&) = delete;
+
+private:
+    int m_saved = -1;
+};
+
 // rate 0: the file's own rate.
 SourcePtr openSource(const std::string& path, uint_t rate, std::string& errors) {
     const CaptureAubioErrors capture;
+    const QuietStderr quiet;
     SourcePtr source(new_aubio_source(path.c_str(), rate, kSourceHop));
     errors = capture.text();
     return source;

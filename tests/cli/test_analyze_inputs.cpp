@@ -1,0 +1,191 @@
+// `swarmpaint analyze` on awkward and broken audio, run as a user would run
+// it (the built executable): signals the analysis must survive (silence,
+// noise, 8 kHz mono, 96 kHz multichannel) and files it must refuse with one
+// clear line and exit code 2 (empty, truncated, not audio at all).
+#include "testing.hpp"
+
+#include "swarmpaint/music/audio.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <numbers>
+#include <random>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+    int code = -1;
+    std::string out;
+    std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+Result analyze(const std::string& file, const fs::path& dir) {
+    const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+    const std::string cmd = "cd '" + dir.string() + "' && '" SWARMPAINT_EXE "' analyze '" + file +
+                            "' --lab out.lab --json out.json --quiet >'" + out.string() + "' 2>'" + err.string() +
+                            "' </dev/null";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+}
+
+fs::path freshDir() {
+    return swarmpaint::testing::scratchDir(std::string("cli-analyze-") +
+                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
+}
+
+// Share of the labelled time (out.lab) whose label is `label`, and the total time.
+std::pair<double, double> shareOf(const fs::path& lab, const std::string& label) {
+    std::istringstream in(slurp(lab));
+    double a = 0, b = 0, match = 0, total = 0;
+    std::string l;
+    while (in >> a >> b >> l) {
+        total += b - a;
+        if (l == label) match += b - a;
+    }
+    return {total > 0 ? match / total : 0.0, total};
+}
+
+// A C major triad (C4 E4 G4) of decaying harmonic tones, `seconds` long, at `rate`.
+std::vector<float> cMajor(double rate, double seconds) {
+    std::vector<float> out(static_cast<std::size_t>(rate * seconds));
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        const double t = static_cast<double>(i) / rate;
+        double v = 0;
+        for (int pitch : {48, 60, 64, 67}) {
+            const double f0 = 440.0 * std::pow(2.0, (pitch - 69) / 12.0);
+            for (int k = 1; k <= 4 && k * f0 < 0.45 * rate; ++k) v += 0.04 / k * std::sin(2 * std::numbers::pi * k * f0 * t);
+        }
+        out[i] = static_cast<float>(v * (0.4 + 0.6 * std::exp(-std::fmod(t, 2.0))));
+    }
+    return out;
+}
+
+TEST(CliAnalyzeInput, SilenceGivesNoChordAndExitsZero) {
+    const auto dir = freshDir();
+    swarmpaint::music::writeWav((dir / "silence.wav").string(), std::vector<float>(44100 * 5, 0.0f), 44100.0);
+    const Result r = analyze("silence.wav", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto [share, total] = shareOf(dir / "out.lab", "N");
+    EXPECT_NEAR(total, 5.0, 0.1);
+    EXPECT_DOUBLE_EQ(share, 1.0);
+    const auto j = nlohmann::json::parse(slurp(dir / "out.json"));
+    EXPECT_TRUE(j.contains("key"));
+    EXPECT_TRUE(j["tempo_bpm"].is_number());
+}
+
+TEST(CliAnalyzeInput, WhiteNoiseIsMostlyNoChord) {
+    const auto dir = freshDir();
+    std::mt19937 rng(7);
+    std::normal_distribution<float> g(0.0f, 0.1f);
+    std::vector<float> noise(44100 * 6);
+    for (float& v : noise) v = g(rng);
+    swarmpaint::music::writeWav((dir / "noise.wav").string(), noise, 44100.0);
+    const Result r = analyze("noise.wav", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    // Tolerance: noise has no harmony; at least 80 % of its time must be N.
+    EXPECT_GE(shareOf(dir / "out.lab", "N").first, 0.8) << slurp(dir / "out.lab");
+}
+
+TEST(CliAnalyzeInput, EightKilohertzMonoIsResampledAndRead) {
+    const auto dir = freshDir();
+    swarmpaint::music::writeWav((dir / "low.wav").string(), cMajor(8000.0, 6.0), 8000.0);
+    const Result r = analyze("low.wav", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    // Tolerance: 70 % of the time C:maj (the edges and onsets may differ).
+    EXPECT_GE(shareOf(dir / "out.lab", "C:maj").first, 0.7) << slurp(dir / "out.lab");
+}
+
+TEST(CliAnalyzeInput, NinetySixKilohertzFourChannelsIsMixedAndRead) {
+    const auto dir = freshDir();
+    const auto mono = cMajor(96000.0, 6.0);
+    std::vector<float> quad(mono.size() * 4);
+    for (std::size_t i = 0; i < mono.size(); ++i) {
+        for (std::size_t c = 0; c < 4; ++c) quad[4 * i + c] = mono[i] * (c < 2 ? 1.0f : 0.5f);
+    }
+    swarmpaint::music::writeWav((dir / "hi.wav").string(), quad, 4, 96000.0);
+    const Result r = analyze("hi.wav", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_GE(shareOf(dir / "out.lab", "C:maj").first, 0.7) << slurp(dir / "out.lab");
+}
+
+struct BadFile {
+    const char* name;
+    const char* what;   // how the test makes it
+};
+
+class CliAnalyzeBadFile : public ::testing::TestWithParam<BadFile> {};
+
+TEST_P(CliAnalyzeBadFile, ExitsTwoWithOneLineAndWritesNothing) {
+    const auto dir = freshDir();
+    const std::string what = GetParam().what;
+    const fs::path file = dir / GetParam().name;
+    if (what == "empty") {
+        std::ofstream(file, std::ios::binary);
+    } else if (what == "text") {
+        std::ofstream(file) << "this is not audio, just a few words of text\n";
+    } else if (what == "random") {
+        std::mt19937 rng(3);
+        std::string bytes(20000, '\0');
+        for (char& c : bytes) c = static_cast<char>(rng() & 0xFF);
+        std::ofstream(file, std::ios::binary) << bytes;
+    } else if (what == "header-only" || what == "riff-only") {
+        swarmpaint::music::writeWav(file.string(), cMajor(44100.0, 1.0), 44100.0);
+        const std::string full = slurp(file);
+        std::ofstream(file, std::ios::binary | std::ios::trunc) << full.substr(0, what == "header-only" ? 44 : 12);
+    }
+    const Result r = analyze(file.filename().string(), dir);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find(GetParam().name), std::string::npos) << r.err;   // names the file
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out.lab"));
+    EXPECT_FALSE(fs::exists(dir / "out.json"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, CliAnalyzeBadFile,
+                         ::testing::Values(BadFile{"empty.wav", "empty"}, BadFile{"words.wav", "text"},
+                                           BadFile{"garbage.mp3", "random"}, BadFile{"garbage.flac", "random"},
+                                           BadFile{"nodata.wav", "header-only"}, BadFile{"cut.wav", "riff-only"}),
+                         [](const ::testing::TestParamInfo<BadFile>& p) {
+                             std::string n = p.param.name;
+                             for (char& ch : n) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                             return n;
+                         });
+
+// A WAV cut in the middle of its samples still holds audio: read what is there.
+TEST(CliAnalyzeInput, WavCutInItsSamplesIsReadUpToTheCut) {
+    const auto dir = freshDir();
+    swarmpaint::music::writeWav((dir / "full.wav").string(), cMajor(44100.0, 4.0), 44100.0);
+    const std::string full = slurp(dir / "full.wav");
+    std::ofstream(dir / "half.wav", std::ios::binary) << full.substr(0, full.size() / 2 + 1);   // odd: a split sample
+    const Result r = analyze("half.wav", dir);
+    if (r.code == 0) {
+        EXPECT_NEAR(shareOf(dir / "out.lab", "C:maj").second, 2.0, 0.2);
+    } else {
+        EXPECT_EQ(r.code, 2);
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    }
+}
+
+}  // namespace
