@@ -32,4 +32,4 @@ swarmpaint_add_test(test_cli unit SOURCES app/test_cli.cpp cli/test_analyze_inpu
 target_compile_definitions(test_cli PRIVATE SWARMPAINT_EXE="$<TARGET_FILE:swarmpaint>")
 add_dependencies(test_cli swarmpaint)
 swarmpaint_add_test(test_music unit SOURCES music/test_midi_file.cpp music/test_chord.cpp music/test_harmonic_function.cpp music/test_chroma.cpp music/test_audio.cpp
-    music/test_chord_decoder.cpp music/test_key_finder.cpp music/test_analyzer.cpp DEPS swarmpaint::music)
+    music/test_chord_decoder.cpp music/test_key_finder.cpp music/test_analyzer.cpp music/test_onset_beats.cpp DEPS swarmpaint::music)

@@ -4,6 +4,7 @@
 #include "swarmpaint/music/beat_tracker.hpp"
 #include "swarmpaint/music/chroma.hpp"
 #include "swarmpaint/music/midi_file.hpp"
+#include "swarmpaint/music/onset_beats.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,10 +13,35 @@
 namespace swarmpaint::music {
 namespace {
 
-constexpr int kHop = 2048;   // chroma hop, samples at kAnalysisRate (46 ms)
+constexpr int kHop = kChromaHop;
 
-std::vector<ChordSegment> decode(const ChordModel& model, std::span<const ChromaFrame> frames,
-                                 const AnalysisOptions& o) {
+// Each span's key for the chord model's context bias. Offline: the local key
+// at the span's middle. Online: the running key as known lagSeconds after the
+// span's end (what a live decoder has heard when it decides).
+void attachSpanKeys(std::vector<ChromaSpan>& spans, const MusicFeatures& f, const std::vector<KeySegment>& localKeys,
+                    const AnalysisOptions& o) {
+    if (!o.online) {
+        for (auto& s : spans) s.key = keyIndex(keyAt(localKeys, 0.5 * (s.start + s.end)));
+        return;
+    }
+    const auto running = estimateRunningKeys(f.frames, o.runningKeySeconds, o.keys);
+    std::size_t k = 0;
+    for (auto& s : spans) {
+        const double known = s.end + o.lagSeconds;
+        while (k + 1 < f.frames.size() && f.frames[k + 1].time <= known) ++k;
+        s.key = running.empty() ? -1 : running[k];
+    }
+}
+
+std::vector<ChordSegment> decode(const ChordModel& model, const MusicFeatures& f,
+                                 const std::vector<KeySegment>& localKeys, const AnalysisOptions& o) {
+    const auto frames = std::span<const ChromaFrame>(f.frames);
+    if (o.beatSynchronous) {
+        const auto bounds = spanBoundaries(f.beats, f.duration, o.beatSubdivisions, o.maxSpanSeconds);
+        auto spans = poolChroma(frames, bounds);
+        attachSpanKeys(spans, f, localKeys, o);
+        return o.online ? decodeChordSpansOnline(model, spans, o.lagSeconds) : decodeChordSpans(model, spans);
+    }
     if (!o.online) return decodeChords(model, frames);
     const int lag = static_cast<int>(std::lround(o.lagSeconds * kAnalysisRate / kHop));
     return decodeChordsOnline(model, frames, lag);
@@ -46,15 +72,16 @@ double medianChordSeconds(const std::vector<AnalysedSegment>& segments) {
     return d[d.size() / 2];
 }
 
-Analysis analyseFrames(std::span<const ChromaFrame> frames, double duration, const AnalysisOptions& o) {
+Analysis analyseFrames(const MusicFeatures& f, const AnalysisOptions& o) {
+    const auto frames = std::span<const ChromaFrame>(f.frames);
     Analysis a;
-    a.duration = duration;
+    a.duration = f.duration;
     ChordModelConfig cc = o.chords;
     cc.frameSeconds = kHop / kAnalysisRate;
     const ChordModel model(cc);
-    const auto chords = decode(model, frames, o);
     a.globalKey = estimateGlobalKey(frames, o.keys);
     a.localKeys = estimateLocalKeys(frames, o.keys);
+    const auto chords = decode(model, f, a.localKeys, o);
     attachKeysAndFunctions(a, chords);
     return a;
 }
@@ -87,41 +114,124 @@ double chooseBeatLevel(double trackedBpm, double medianChordSeconds) {
     return best;
 }
 
-Analysis analyseAudio(std::span<const float> samples, const AnalysisOptions& options, const ProgressFn& progress) {
-    const double duration = static_cast<double>(samples.size()) / kAnalysisRate;
+MusicFeatures extractAudioFeatures(std::span<const float> samples, const ProgressFn& progress) {
+    MusicFeatures f;
+    f.duration = static_cast<double>(samples.size()) / kAnalysisRate;
     ChromaConfig cc;
     cc.sampleRate = kAnalysisRate;
     cc.hop = kHop;
     ChromaExtractor chroma(cc);
     BeatTracker beats;
-    std::vector<ChromaFrame> frames;
+    f.frames.reserve(samples.size() / kHop + 2);
     const std::size_t block = 1u << 16;
     for (std::size_t i = 0; i < samples.size(); i += block) {
         const auto part = samples.subspan(i, std::min(block, samples.size() - i));
         chroma.process(part);
         beats.process(part);
-        chroma.takeFrames(frames);
+        chroma.takeFrames(f.frames);
         if (progress) progress(0.9 * static_cast<double>(i + part.size()) / static_cast<double>(samples.size()));
     }
     chroma.finish();
-    chroma.takeFrames(frames);
+    chroma.takeFrames(f.frames);
+    f.beats = beats.beats();
+    return f;
+}
 
-    Analysis a = analyseFrames(frames, duration, options);
-    a.beats = beats.beats();
-    const TempoEstimate tempo = estimateTempoFromBeats(a.beats, duration);
+namespace {
+
+// Seconds of score time -> quarter notes through the tempo map.
+double quartersAt(const MidiFile& midi, double t) {
+    double q = 0.0, at = 0.0, usPerQuarter = 500000.0;
+    for (const auto& tc : midi.tempos) {
+        if (tc.time > t) break;
+        q += (tc.time - at) * 1e6 / usPerQuarter;
+        at = tc.time;
+        usPerQuarter = tc.microsecondsPerQuarter;
+    }
+    return q + (t - at) * 1e6 / usPerQuarter;
+}
+
+}  // namespace
+
+bool tempoMapFitsOnsets(const MidiFile& midi) {
+    if (midi.notes.size() < 16) return true;
+    // An onset fits when it lies within 15 ms of a sixteenth or a triplet
+    // eighth of the map's beat grid. Quantised (score) files fit everywhere;
+    // a performance recorded against a nominal tempo fits by chance, about
+    // 35-40 % of the time at 120 BPM; scores with grace notes, 32nds or
+    // tuplets of slow movements still fit 70-100 %.
+    std::size_t fit = 0;
+    for (const auto& n : midi.notes) {
+        double usPerQuarter = 500000.0;   // the tempo at the note
+        for (const auto& tc : midi.tempos) {
+            if (tc.time > n.start) break;
+            usPerQuarter = tc.microsecondsPerQuarter;
+        }
+        const double q = quartersAt(midi, n.start);
+        bool ok = false;
+        for (double grid : {0.25, 1.0 / 3.0}) {
+            const double off = std::abs(q - std::round(q / grid) * grid);   // quarters
+            ok = ok || off * usPerQuarter * 1e-6 < 0.015;
+        }
+        fit += ok ? 1u : 0u;
+    }
+    return static_cast<double>(fit) >= 0.6 * static_cast<double>(midi.notes.size());
+}
+
+MusicFeatures extractMidiFeatures(const MidiFile& midi) {
+    MusicFeatures f;
+    f.duration = midi.duration;
+    f.frames = midiChroma(midi, kHop, kAnalysisRate);
+    if (tempoMapFitsOnsets(midi) && !midi.tempos.empty()) {
+        // The file's own beat grid: quarter notes through the tempo map.
+        const double total = quartersAt(midi, midi.duration);
+        std::size_t k = 0;
+        double t = 0.0, at = 0.0, q0 = 0.0, us = 500000.0;
+        for (double q = 0.0; q <= total; q += 1.0) {
+            while (k < midi.tempos.size() && quartersAt(midi, midi.tempos[k].time) <= q + 1e-9) {
+                q0 = quartersAt(midi, midi.tempos[k].time);
+                at = midi.tempos[k].time;
+                us = midi.tempos[k].microsecondsPerQuarter;
+                ++k;
+            }
+            t = at + (q - q0) * us * 1e-6;
+            f.beats.push_back(t);
+        }
+    } else {
+        std::vector<std::pair<double, double>> onsets;
+        onsets.reserve(midi.notes.size());
+        for (const auto& n : midi.notes) onsets.emplace_back(n.start, n.velocity / 127.0);
+        f.beats = trackBeatsFromOnsets(onsets, midi.duration).beats;
+    }
+    return f;
+}
+
+Analysis analyseFeatures(const MusicFeatures& features, const AnalysisOptions& options) {
+    Analysis a = analyseFrames(features, options);
+    a.beats = features.beats;
+    const TempoEstimate tempo = estimateTempoFromBeats(a.beats, features.duration);
     a.tempoBpm = chooseBeatLevel(tempo.bpm, medianChordSeconds(a.segments));
     const double scale = tempo.bpm > 0.0 ? a.tempoBpm / tempo.bpm : 1.0;
     for (const auto& [t, bpm] : tempo.curve) a.tempoCurve.emplace_back(t, bpm * scale);
+    return a;
+}
+
+Analysis analyseAudio(std::span<const float> samples, const AnalysisOptions& options, const ProgressFn& progress) {
+    const MusicFeatures f = extractAudioFeatures(samples, progress);
+    Analysis a = analyseFeatures(f, options);
     if (progress) progress(1.0);
     return a;
 }
 
 Analysis analyseMidi(const MidiFile& midi, const AnalysisOptions& options) {
-    const auto frames = midiChroma(midi, kHop, kAnalysisRate);
-    Analysis a = analyseFrames(frames, midi.duration, options);
+    const MusicFeatures f = extractMidiFeatures(midi);
+    // A performance: beats tracked from the onsets, tempo as for audio.
+    if (midi.tempos.empty() || !tempoMapFitsOnsets(midi)) return analyseFeatures(f, options);
+    Analysis a = analyseFrames(f, options);
+    a.beats = f.beats;
     // Tempo from the file's own tempo map: the time-weighted median of the
-    // quarter-note tempo, then the beat level of the time signature.
-    if (!midi.tempos.empty()) {
+    // quarter-note tempo.
+    {
         std::vector<std::pair<double, double>> spans;   // (bpm, seconds)
         for (std::size_t i = 0; i < midi.tempos.size(); ++i) {
             const double start = midi.tempos[i].time;
@@ -142,8 +252,6 @@ Analysis analyseMidi(const MidiFile& midi, const AnalysisOptions& options) {
             }
         }
         a.tempoBpm = qpm;
-    } else {
-        a.tempoBpm = 120.0;
     }
     return a;
 }

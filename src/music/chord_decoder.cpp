@@ -33,6 +33,9 @@ double qualityPrior(ChordQuality q, const ChordModelConfig& c) {
         case ChordQuality::Dom7:
         case ChordQuality::Maj7:
         case ChordQuality::Min7: return c.seventhPrior;
+        case ChordQuality::Dim:
+        case ChordQuality::Dim7:
+        case ChordQuality::Hdim7: return c.diminishedPrior;
         default: return c.otherPrior;
     }
 }
@@ -91,6 +94,25 @@ ChordModel::ChordModel(const ChordModelConfig& config) : m_config(config) {
             m_logBass[s][static_cast<std::size_t>(i)] = static_cast<float>(std::log(r));
         }
     }
+    // Context: tones outside each key's scale. Key index: majors C..B, then minors.
+    m_keyBias.assign(24 * m_chords.size(), 0.0f);
+    for (int k = 0; k < 24; ++k) {
+        const int tonic = k % 12;
+        const bool minor = k >= 12;
+        // Scale degrees in semitones above the tonic, as a mask.
+        const unsigned degrees = minor ? 0b111110101101u    // 0 2 3 5 7 8 9 10 11
+                                       : 0b101010110101u;   // 0 2 4 5 7 9 11
+        for (std::size_t s = 0; s < m_chords.size(); ++s) {
+            const Chord& c = m_chords[s];
+            if (c.isNoChord()) continue;
+            const PitchClassMask tones = c.pitchClasses();
+            int outside = 0;
+            for (int pc = 0; pc < 12; ++pc) {
+                if ((tones & (1u << pc)) && !(degrees & (1u << ((pc - tonic + 12) % 12)))) ++outside;
+            }
+            m_keyBias[static_cast<std::size_t>(k) * m_chords.size() + s] = static_cast<float>(-config.keyPenalty * outside);
+        }
+    }
     // Switching: leave with probability 1/(frames per chord), enter a state in
     // proportion to exp(prior).
     const double leave = config.frameSeconds / config.meanChordSeconds;
@@ -98,8 +120,14 @@ ChordModel::ChordModel(const ChordModelConfig& config) : m_config(config) {
     std::vector<double> weights(prior.size());
     for (std::size_t s = 0; s < prior.size(); ++s) weights[s] = prior[s];
     const double norm = logSumExp(weights);
+    m_framePrior.resize(prior.size());
+    for (std::size_t s = 0; s < prior.size(); ++s) m_framePrior[s] = config.framePriorWeight * prior[s];
     m_logEnter.resize(prior.size());
-    for (std::size_t s = 0; s < prior.size(); ++s) m_logEnter[s] = std::log(leave) + prior[s] - norm;
+    m_logPrior.resize(prior.size());
+    for (std::size_t s = 0; s < prior.size(); ++s) {
+        m_logPrior[s] = prior[s] - norm;
+        m_logEnter[s] = std::log(leave) + m_logPrior[s];
+    }
 }
 
 void ChordModel::emissions(const ChromaFrame& frame, std::span<double> out) const {
@@ -116,8 +144,8 @@ void ChordModel::emissions(const ChromaFrame& frame, std::span<double> out) cons
             treble += t[i] * static_cast<double>(m_logTone[s][i]);
             bass += b[i] * static_cast<double>(m_logBass[s][i]);
         }
-        double score = m_config.trebleWeight * treble + m_config.bassWeight * bass;
-        if (s == kNoChord) score += 20.0 * quiet;
+        double score = m_config.trebleWeight * treble + m_config.bassWeight * bass + m_framePrior[s];
+        if (s == kNoChord) score += 20.0 * quiet - m_config.noChordPenalty * (1.0 - quiet);
         out[s] = score;
     }
 }
@@ -126,16 +154,18 @@ namespace {
 
 // One Viterbi step: next[s] = emit[s] + max(score[s] + stay, best + enter[s]).
 // Writes the predecessor of each state into back.
-void viterbiStep(const ChordModel& model, std::span<const double> score, std::span<const double> emit,
-                 std::span<double> next, std::span<std::uint16_t> back) {
+// logStay: log probability of keeping the chord over the step; logLeave: of
+// changing it (then the new state follows the model's prior).
+void viterbiStep(const ChordModel& model, double logStay, double logLeave, std::span<const double> score,
+                 std::span<const double> emit, std::span<double> next, std::span<std::uint16_t> back) {
     const std::size_t n = score.size();
     std::size_t best = 0;
     for (std::size_t s = 1; s < n; ++s) {
         if (score[s] > score[best]) best = s;
     }
     for (std::size_t s = 0; s < n; ++s) {
-        const double stay = score[s] + model.logStay();
-        const double move = score[best] + model.logEnter(s);
+        const double stay = score[s] + logStay;
+        const double move = score[best] + logLeave + model.logPrior(s);
         if (stay >= move) {
             next[s] = emit[s] + stay;
             back[s] = static_cast<std::uint16_t>(s);
@@ -197,7 +227,8 @@ std::vector<ChordSegment> decodeChords(const ChordModel& model, std::span<const 
     for (std::size_t s = 0; s < n; ++s) score[s] = emit[s] + model.logEnter(s);
     for (std::size_t k = 1; k < t; ++k) {
         model.emissions(frames[k], emit);
-        viterbiStep(model, score, emit, next, std::span(back).subspan(k * n, n));
+        viterbiStep(model, model.logStay(), std::log1p(-std::exp(model.logStay())), score, emit, next,
+                    std::span(back).subspan(k * n, n));
         std::swap(score, next);
     }
     std::vector<std::size_t> path(t);
@@ -226,7 +257,8 @@ void OnlineChordDecoder::push(const ChromaFrame& frame, std::vector<std::pair<st
             back[s] = static_cast<std::uint16_t>(s);
         }
     } else {
-        viterbiStep(m_model, m_score, m_emit, m_next, back);
+        viterbiStep(m_model, m_model.logStay(), std::log1p(-std::exp(m_model.logStay())), m_score, m_emit, m_next,
+                    back);
         std::swap(m_score, m_next);
         // Keep scores bounded: only differences matter.
         const double top = *std::max_element(m_score.begin(), m_score.end());
@@ -267,6 +299,199 @@ std::vector<ChordSegment> decodeChordsOnline(const ChordModel& model, std::span<
     std::vector<std::size_t> path(frames.size());
     for (const auto& [frame, state] : decided) path[frame] = state;
     return toSegments(model, frames, path, pathConfidence(model, frames, path));
+}
+
+std::vector<ChromaSpan> poolChroma(std::span<const ChromaFrame> frames, std::span<const double> boundaries) {
+    std::vector<ChromaSpan> out;
+    if (boundaries.size() < 2) return out;
+    std::size_t k = 0;
+    while (k < frames.size() && frames[k].time < boundaries[0]) ++k;
+    ChromaSpan cur;
+    cur.start = boundaries[0];
+    for (std::size_t b = 1; b < boundaries.size(); ++b) {
+        for (; k < frames.size() && frames[k].time < boundaries[b]; ++k) {
+            const ChromaFrame& f = frames[k];
+            for (std::size_t i = 0; i < 12; ++i) {
+                cur.chroma.treble[i] += f.treble[i];
+                cur.chroma.bass[i] += f.bass[i];
+            }
+            cur.chroma.energy += f.energy;
+            ++cur.frames;
+        }
+        // An empty span (boundaries closer than a hop) joins the next one.
+        if (cur.frames == 0 && b + 1 < boundaries.size()) continue;
+        cur.end = boundaries[b];
+        if (cur.frames > 0) {
+            const float inv = 1.0f / static_cast<float>(cur.frames);
+            for (std::size_t i = 0; i < 12; ++i) {
+                cur.chroma.treble[i] *= inv;
+                cur.chroma.bass[i] *= inv;
+            }
+            cur.chroma.energy *= inv;
+        }
+        cur.chroma.time = 0.5 * (cur.start + cur.end);
+        if (cur.frames > 0) {
+            out.push_back(cur);
+        } else if (!out.empty()) {
+            out.back().end = cur.end;   // trailing empty span: extend the last one
+        }
+        cur = ChromaSpan{};
+        cur.start = boundaries[b];
+    }
+    return out;
+}
+
+std::vector<double> spanBoundaries(std::span<const double> beats, double duration, int subdivisions,
+                                   double maxSpanSeconds) {
+    SP_ASSERT(subdivisions >= 1 && maxSpanSeconds > 0.0, "subdivisions >= 1, positive span");
+    std::vector<double> out{0.0};
+    // Cuts (out.back(), to] into equal parts of at most maxSpanSeconds.
+    auto fill = [&](double to, int parts) {
+        const double from = out.back();
+        if (!(to > from)) return;
+        const int n = std::max(parts, static_cast<int>(std::ceil((to - from) / maxSpanSeconds - 1e-9)));
+        for (int i = 1; i <= n; ++i) out.push_back(from + (to - from) * i / n);
+    };
+    for (double b : beats) {
+        if (!(b > out.back()) || b >= duration) continue;
+        fill(b, out.size() == 1 ? 1 : subdivisions);
+    }
+    fill(duration, 1);
+    return out;
+}
+
+namespace {
+
+// Evidence of a span: the frame emission of its mean chroma, times its weight.
+void spanEmissions(const ChordModel& model, const ChromaSpan& span, std::span<double> out) {
+    model.emissions(span.chroma, out);
+    if (span.key >= 0 && span.key < 24) {
+        const auto bias = model.keyBias(span.key);
+        for (std::size_t s = 0; s < out.size(); ++s) out[s] += static_cast<double>(bias[s]);
+    }
+    const double w = std::pow(static_cast<double>(std::max(1, span.frames)), model.config().spanEvidenceExponent);
+    for (double& v : out) v *= w;
+}
+
+// Survival of a chord over a span of `seconds`, and its complement.
+std::pair<double, double> spanTransition(const ChordModel& model, double seconds) {
+    const double x = std::max(seconds, 1e-3) / model.config().meanChordSeconds;
+    return {-x, std::log(-std::expm1(-x))};
+}
+
+std::vector<ChordSegment> spanSegments(const ChordModel& model, std::span<const ChromaSpan> spans,
+                                       std::span<const std::size_t> path) {
+    std::vector<ChordSegment> out;
+    std::vector<double> emit(model.stateCount());
+    std::size_t start = 0;
+    double conf = 0.0, weight = 0.0;
+    for (std::size_t i = 0; i < spans.size(); ++i) {
+        model.emissions(spans[i].chroma, emit);
+        const double d = spans[i].end - spans[i].start;
+        conf += d * framePosterior(emit, path[i]);
+        weight += d;
+        if (i + 1 < spans.size() && path[i + 1] == path[start]) continue;
+        ChordSegment seg;
+        seg.start = spans[start].start;
+        seg.end = spans[i].end;
+        seg.chord = model.chord(path[start]);
+        seg.confidence = weight > 0.0 ? conf / weight : 0.0;
+        out.push_back(seg);
+        start = i + 1;
+        conf = weight = 0.0;
+    }
+    return out;
+}
+
+}  // namespace
+
+std::vector<ChordSegment> decodeChordSpans(const ChordModel& model, std::span<const ChromaSpan> spans) {
+    const std::size_t n = model.stateCount();
+    const std::size_t t = spans.size();
+    if (t == 0) return {};
+    std::vector<double> score(n), next(n), emit(n);
+    std::vector<std::uint16_t> back(n * t);
+    spanEmissions(model, spans[0], emit);
+    for (std::size_t s = 0; s < n; ++s) score[s] = emit[s] + model.logPrior(s);
+    for (std::size_t k = 1; k < t; ++k) {
+        spanEmissions(model, spans[k], emit);
+        const auto [stay, leave] = spanTransition(model, spans[k].end - spans[k].start);
+        viterbiStep(model, stay, leave, score, emit, next, std::span(back).subspan(k * n, n));
+        std::swap(score, next);
+    }
+    std::vector<std::size_t> path(t);
+    path[t - 1] = static_cast<std::size_t>(std::max_element(score.begin(), score.end()) - score.begin());
+    for (std::size_t k = t - 1; k > 0; --k) path[k - 1] = back[k * n + path[k]];
+    return spanSegments(model, spans, path);
+}
+
+OnlineSpanDecoder::OnlineSpanDecoder(const ChordModel& model, double lagSeconds)
+    : m_model(model), m_lag(std::max(0.0, lagSeconds)) {
+    const std::size_t n = model.stateCount();
+    m_score.assign(n, 0.0);
+    m_next.assign(n, 0.0);
+    m_emit.assign(n, 0.0);
+    // Every span holds at least one frame centre, so at most lag / frame + 2
+    // spans wait for a decision at once.
+    const auto ring = static_cast<std::size_t>(std::ceil(m_lag / model.config().frameSeconds)) + 3;
+    m_ends.assign(ring, 0.0);
+    m_back.assign(ring, std::vector<std::uint16_t>(n, 0));
+    m_trace.reserve(ring);
+}
+
+void OnlineSpanDecoder::push(const ChromaSpan& span, std::vector<std::pair<std::size_t, std::size_t>>& decided) {
+    const std::size_t n = m_model.stateCount();
+    const std::size_t ring = m_back.size();
+    // Ring full (spans shorter than a frame): decide the oldest now.
+    if (m_spans - m_decided >= ring) decideUpTo(m_decided, decided);
+    spanEmissions(m_model, span, m_emit);
+    auto& back = m_back[m_spans % ring];
+    if (m_spans == 0) {
+        for (std::size_t s = 0; s < n; ++s) {
+            m_score[s] = m_emit[s] + m_model.logPrior(s);
+            back[s] = static_cast<std::uint16_t>(s);
+        }
+    } else {
+        const auto [stay, leave] = spanTransition(m_model, span.end - span.start);
+        viterbiStep(m_model, stay, leave, m_score, m_emit, m_next, back);
+        std::swap(m_score, m_next);
+        const double top = *std::max_element(m_score.begin(), m_score.end());
+        for (double& v : m_score) v -= top;
+    }
+    m_ends[m_spans % ring] = span.end;
+    ++m_spans;
+    std::size_t last = m_decided;
+    while (last < m_spans && m_ends[last % ring] + m_lag <= span.end + 1e-9) ++last;
+    if (last > m_decided) decideUpTo(last - 1, decided);
+}
+
+void OnlineSpanDecoder::decideUpTo(std::size_t last, std::vector<std::pair<std::size_t, std::size_t>>& decided) {
+    const std::size_t ring = m_back.size();
+    std::size_t state = static_cast<std::size_t>(std::max_element(m_score.begin(), m_score.end()) - m_score.begin());
+    m_trace.clear();
+    for (std::size_t k = m_spans - 1;; --k) {
+        if (k <= last) m_trace.push_back(state);
+        if (k == m_decided) break;
+        state = m_back[k % ring][state];
+    }
+    // m_trace holds states of spans last, last-1, ..., m_decided.
+    for (std::size_t i = m_trace.size(); i-- > 0;) decided.emplace_back(last - i, m_trace[i]);
+    m_decided = last + 1;
+}
+
+void OnlineSpanDecoder::finish(std::vector<std::pair<std::size_t, std::size_t>>& decided) {
+    if (m_spans > m_decided) decideUpTo(m_spans - 1, decided);
+}
+
+std::vector<ChordSegment> decodeChordSpansOnline(const ChordModel& model, std::span<const ChromaSpan> spans,
+                                                 double lagSeconds) {
+    OnlineSpanDecoder decoder(model, lagSeconds);
+    std::vector<std::pair<std::size_t, std::size_t>> decided;
+    for (const auto& s : spans) decoder.push(s, decided);
+    decoder.finish(decided);
+    std::vector<std::size_t> path(spans.size());
+    for (const auto& [span, state] : decided) path[span] = state;
+    return spanSegments(model, spans, path);
 }
 
 }  // namespace swarmpaint::music

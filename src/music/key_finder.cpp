@@ -199,6 +199,31 @@ std::vector<KeySegment> estimateLocalKeys(std::span<const ChromaFrame> frames, c
     return out;
 }
 
+std::vector<int> estimateRunningKeys(std::span<const ChromaFrame> frames, double timeConstantSeconds,
+                                     const KeyConfig& config) {
+    std::vector<int> out(frames.size(), -1);
+    std::array<double, 12> sum{};
+    double last = frames.empty() ? 0.0 : frames.front().time;
+    bool heard = false;
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+        const double decay = std::exp(-std::max(0.0, frames[k].time - last) / timeConstantSeconds);
+        last = frames[k].time;
+        const auto d = frameDistribution(frames[k], config.bassWeight);
+        double total = 0.0;
+        for (std::size_t i = 0; i < 12; ++i) {
+            sum[i] = sum[i] * decay + d[i];
+            total += sum[i];
+        }
+        heard = heard || total > 0.0;
+        if (!heard) continue;
+        std::array<double, 12> dist = sum;
+        normalise(dist);
+        const auto ll = keyLogLikelihoods(dist);
+        out[k] = static_cast<int>(std::max_element(ll.begin(), ll.end()) - ll.begin());
+    }
+    return out;
+}
+
 Key keyAt(std::span<const KeySegment> keys, double time) {
     if (keys.empty()) return Key{};
     for (const auto& k : keys) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 namespace swarmpaint::music {
@@ -145,6 +146,102 @@ TEST(ChordDecoder, OnlineDecidesEveryFrameOnceInOrder) {
     d.finish(decided);
     ASSERT_EQ(decided.size(), p.frames.size());
     for (std::size_t k = 0; k < decided.size(); ++k) EXPECT_EQ(decided[k].first, k);
+}
+
+// ---------------------------------------------------------------- spans
+
+// Two beats per chord of `progression(chords, secondsEach, ...)` (whose
+// chords last a whole number of frames), just before each chord's first frame.
+std::vector<double> beatsOf(const Piece& p, double secondsEach) {
+    const double beat = 0.5 * std::floor(secondsEach / kHop) * kHop;
+    std::vector<double> b;
+    for (double t = -0.5 * kHop; t < p.frames.back().time; t += beat) b.push_back(std::max(0.0, t));
+    return b;
+}
+
+TEST(ChordSpans, BoundariesCutBeatsAndFillGaps) {
+    const std::vector<double> beats{1.0, 1.5, 2.0, 4.0, 4.5};
+    const auto b = spanBoundaries(beats, 5.0, 2, 0.6);
+    // 0..1 in two spans <= 0.6 s; halves of 1..1.5, 1.5..2; 2..4 cut into
+    // max(2, ceil(2 / 0.6)) = 4; halves of 4..4.5; 4.5..5 one span.
+    const std::vector<double> expected{0.0, 0.5, 1.0, 1.25, 1.5, 1.75, 2.0, 2.5, 3.0, 3.5, 4.0, 4.25, 4.5, 5.0};
+    ASSERT_EQ(b.size(), expected.size());
+    for (std::size_t i = 0; i < b.size(); ++i) EXPECT_NEAR(b[i], expected[i], 1e-12) << i;
+    // No beats: even spans of at most maxSpanSeconds.
+    const auto none = spanBoundaries({}, 2.0, 2, 0.5);
+    EXPECT_EQ(none.size(), 5u);
+}
+
+TEST(ChordSpans, PoolingAveragesTheFramesOfEachSpan) {
+    std::vector<ChromaFrame> frames(10);
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+        frames[k].time = 0.1 * static_cast<double>(k);
+        frames[k].treble[k % 2] = 1.0f;
+        frames[k].energy = 1.0f;
+    }
+    // [0, 0.35): frames 0..3; [0.35, 0.36): none (joins the next); [0.36, 1.0): 4..9.
+    const std::vector<double> bounds{0.0, 0.35, 0.36, 1.0};
+    const auto spans = poolChroma(frames, bounds);
+    ASSERT_EQ(spans.size(), 2u);
+    EXPECT_EQ(spans[0].frames, 4);
+    EXPECT_NEAR(spans[0].chroma.treble[0], 0.5f, 1e-6);
+    EXPECT_NEAR(spans[1].start, 0.35, 1e-12);
+    EXPECT_NEAR(spans[1].end, 1.0, 1e-12);
+    EXPECT_EQ(spans[1].frames, 6);
+    EXPECT_NEAR(spans[1].chroma.energy, 1.0f, 1e-6);
+}
+
+TEST(ChordSpans, BeatSynchronousDecodingGivesTheChords) {
+    const ChordModel model;
+    // Noisy frames, chords changing on beats of 0.5 s: pooling over half beats.
+    const Piece p = progression(allChords(), 1.0, 0.6, 11);
+    const auto spans = poolChroma(p.frames, spanBoundaries(beatsOf(p, 1.0), p.frames.back().time + kHop, 2, 0.5));
+    const double beatSync = frameAccuracy(decodeChordSpans(model, spans), p);
+    EXPECT_GE(beatSync, 0.93);
+    // The frame decoder on the same noise is no better (tolerance 0.02).
+    EXPECT_GE(beatSync, frameAccuracy(decodeChords(model, p.frames), p) - 0.02);
+}
+
+TEST(ChordSpans, OnlineSpanDecoderIsCloseToOfflineAndDecidesEachSpanOnce) {
+    const ChordModel model;
+    const Piece p = progression(allChords(), 1.0, 0.6, 12);
+    const auto spans = poolChroma(p.frames, spanBoundaries(beatsOf(p, 1.0), p.frames.back().time + kHop, 2, 0.5));
+    const double offline = frameAccuracy(decodeChordSpans(model, spans), p);
+    EXPECT_GE(frameAccuracy(decodeChordSpansOnline(model, spans, 0.5), p), offline - 0.05);
+    OnlineSpanDecoder d(model, 0.5);
+    std::vector<std::pair<std::size_t, std::size_t>> decided;
+    for (std::size_t k = 0; k < spans.size(); ++k) {
+        d.push(spans[k], decided);
+        // Every span ending at least 0.5 s before the newest one's end is decided.
+        for (std::size_t j = 0; j < k; ++j) {
+            if (spans[j].end + 0.5 <= spans[k].end - 1e-9) EXPECT_GT(decided.size(), j) << j << " at " << k;
+        }
+    }
+    d.finish(decided);
+    ASSERT_EQ(decided.size(), spans.size());
+    for (std::size_t k = 0; k < decided.size(); ++k) EXPECT_EQ(decided[k].first, k);
+}
+
+TEST(ChordSpans, KeyContextPrefersTheDiatonicReading) {
+    // D F# A C with a weak F# and some F: on the chroma alone D:7 wins; in C
+    // major (F# outside the scale) the diatonic D:min7 must win instead.
+    ChordModelConfig cfg;
+    cfg.keyPenalty = 2.0;
+    const ChordModel model(cfg);
+    ChromaSpan span;
+    span.start = 0.0;
+    span.end = 0.5;
+    span.frames = 10;
+    span.chroma.energy = 1.0f;
+    span.chroma.treble = {0.8f, 0, 1.0f, 0, 0, 0.55f, 0.6f, 0, 0, 1.0f, 0, 0};
+    span.chroma.bass[2] = 1.0f;
+    const auto without = decodeChordSpans(model, std::vector<ChromaSpan>{span});
+    span.key = 0;   // C major: F# is outside, F inside
+    const auto with = decodeChordSpans(model, std::vector<ChromaSpan>{span});
+    ASSERT_EQ(without.size(), 1u);
+    ASSERT_EQ(with.size(), 1u);
+    EXPECT_EQ(toHarte(without[0].chord), "D:7");
+    EXPECT_EQ(toHarte(with[0].chord), "D:min7");
 }
 
 }  // namespace

@@ -89,3 +89,32 @@ TEST(KeyFinder, KeyIndexRoundTrip) {
 
 }  // namespace
 }  // namespace swarmpaint::music
+
+namespace swarmpaint::music {
+namespace {
+
+// Running (causal) key: C major tones for 20 s, then G major tones for 40 s.
+TEST(RunningKeys, FollowsAModulationWithinItsMemory) {
+    std::vector<ChromaFrame> frames;
+    const std::array<int, 7> cMajor{0, 2, 4, 5, 7, 9, 11}, gMajor{7, 9, 11, 0, 2, 4, 6};
+    for (int k = 0; k < 60 * 20; ++k) {
+        ChromaFrame f;
+        f.time = k * 0.05;
+        const auto& scale = f.time < 20.0 ? cMajor : gMajor;
+        // Tonic triad louder than the other scale tones.
+        for (int i = 0; i < 7; ++i) f.treble[static_cast<std::size_t>(scale[static_cast<std::size_t>(i)])] = (i == 0 || i == 2 || i == 4) ? 1.0f : 0.4f;
+        f.energy = 0.1f;
+        frames.push_back(f);
+    }
+    const auto keys = estimateRunningKeys(frames, 20.0);
+    ASSERT_EQ(keys.size(), frames.size());
+    EXPECT_EQ(toString(keyFromIndex(keys[15 * 20])), "C major");
+    // Tolerance: with a 20 s memory, G major by 40 s after the change.
+    EXPECT_EQ(toString(keyFromIndex(keys.back())), "G major");
+    // Causal: the keys up to 20 s do not depend on what follows.
+    const auto head = estimateRunningKeys(std::span<const ChromaFrame>(frames).first(400), 20.0);
+    for (std::size_t k = 0; k < head.size(); ++k) EXPECT_EQ(head[k], keys[k]);
+}
+
+}  // namespace
+}  // namespace swarmpaint::music

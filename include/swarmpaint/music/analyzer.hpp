@@ -26,6 +26,14 @@ struct MidiFile;
 struct AnalysisOptions {
     bool online = false;          // causal chord decoding (for live music)
     double lagSeconds = 0.5;      // the online decoder's decision delay, s
+    // Beat-synchronous chord decoding: chroma pooled over parts of beats
+    // (see poolChroma); false = frame by frame.
+    bool beatSynchronous = true;
+    int beatSubdivisions = 2;     // spans per beat
+    // s: memory of the causal key estimate that gives the online decoder its
+    // key context (the offline decoder uses the local-key HMM).
+    double runningKeySeconds = 20.0;
+    double maxSpanSeconds = 0.5;  // s: longer inter-beat gaps are cut into spans this long at most
     ChordModelConfig chords;
     KeyConfig keys;
 };
@@ -50,6 +58,29 @@ struct Analysis {
 };
 
 using ProgressFn = std::function<void(double fraction)>;
+
+// What the models read from a signal, before any decision: chroma frames and
+// beat times. Split from the analysis so that an evaluation or a benchmark can
+// decode the same features under several settings.
+struct MusicFeatures {
+    double duration = 0.0;                 // s
+    std::vector<ChromaFrame> frames;       // every kChromaHop samples at kAnalysisRate
+    std::vector<double> beats;             // s: aubio's beats (audio) or onset-tracked beats (MIDI)
+};
+
+// Samples between chroma frames at kAnalysisRate (46 ms).
+inline constexpr int kChromaHop = 2048;
+
+// Mono samples at kAnalysisRate.
+MusicFeatures extractAudioFeatures(std::span<const float> samples, const ProgressFn& progress = {});
+// MIDI: chroma from the notes; beats from the tempo map when the notes sit on
+// its grid (a score), else tracked from the note onsets (a performance).
+MusicFeatures extractMidiFeatures(const MidiFile& midi);
+// True when at least 60 % of the onsets lie within 15 ms of the tempo map's
+// sixteenth or triplet-eighth grid, i.e. the map describes the music.
+bool tempoMapFitsOnsets(const MidiFile& midi);
+// Chords, keys, functions and tempo from features (audio or MIDI alike).
+Analysis analyseFeatures(const MusicFeatures& features, const AnalysisOptions& options = {});
 
 // Mono samples at kAnalysisRate.
 Analysis analyseAudio(std::span<const float> samples, const AnalysisOptions& options = {},

@@ -41,8 +41,27 @@ struct ChordModelConfig {
     double meanChordSeconds = 1.2;   // expected time between chord changes
     double frameSeconds = 2048.0 / 44100.0;   // the chroma hop
     double silenceEnergy = 1e-4;     // frame energy under which N is favoured
+    // Log-likelihood per frame taken from N in frames that are not quiet: N's
+    // flat profile otherwise wins every frame whose chroma is spread out
+    // (arpeggios, runs, dense textures), where a chord still sounds.
+    double noChordPenalty = 1.0;
+    // Musical context: log-likelihood per frame taken from a chord for each of
+    // its tones (bass included) outside the scale of the local key (major:
+    // the diatonic scale; minor: natural minor plus the raised 6th and 7th),
+    // when the frame or span carries a key. Chromatic chords still win on
+    // clear evidence; melodic notes no longer turn I into a sus4 or an aug.
+    double keyPenalty = 0.3;
+    // The quality and inversion priors also weigh on every frame, times this:
+    // a rare reading (sus4, aug, a 6th chord, an inversion) must be borne out
+    // by the chroma throughout, not only where it begins.
+    double framePriorWeight = 0.6;
+    // Spans (beat-synchronous decoding): a span of n frames weighs n^this frames.
+    double spanEvidenceExponent = 0.7;
     // Log prior of a quality relative to maj (0): rarer qualities need more evidence.
-    double minPrior = -0.2, seventhPrior = -0.7, otherPrior = -1.6, inversionPrior = -0.9;
+    // diminishedPrior: dim, dim7, hdim7 (functional chords of common-practice
+    // harmony: leading-tone chords); otherPrior: aug, maj6, min6, sus4 (mostly
+    // surface readings of suspensions and added tones).
+    double minPrior = -0.2, seventhPrior = -0.7, diminishedPrior = -0.8, otherPrior = -1.6, inversionPrior = -0.2;
 };
 
 class ChordModel {
@@ -58,6 +77,13 @@ public:
     // Log emission score of every state for one frame into `out` (size stateCount()).
     void emissions(const ChromaFrame& frame, std::span<double> out) const;
     double logStay() const { return m_logStay; }
+    // Per-frame log bias of every state under key index k (0..23, see
+    // key_finder.hpp): -keyPenalty x (tones outside the key's scale).
+    std::span<const float> keyBias(int keyIndex) const {
+        return std::span<const float>(m_keyBias).subspan(static_cast<std::size_t>(keyIndex) * m_chords.size(), m_chords.size());
+    }
+    // Log prior of entering `state` when the chord changes (sums to 1 over states).
+    double logPrior(std::size_t state) const { return m_logPrior[state]; }
     // Log probability of switching into `state` (from any other).
     double logEnter(std::size_t state) const { return m_logEnter[state]; }
 
@@ -67,6 +93,9 @@ private:
     std::vector<std::array<float, 12>> m_logTone;   // log q(c) per pitch class
     std::vector<std::array<float, 12>> m_logBass;   // log r(c)
     std::vector<double> m_logEnter;
+    std::vector<double> m_logPrior;
+    std::vector<float> m_keyBias;   // 24 x states
+    std::vector<double> m_framePrior;   // framePriorWeight x the state's prior
     double m_logStay = 0.0;
 };
 
@@ -79,6 +108,60 @@ struct ChordSegment {
 
 // Offline: the most likely chord sequence of a whole piece, as segments.
 std::vector<ChordSegment> decodeChords(const ChordModel& model, std::span<const ChromaFrame> frames);
+
+// Beat-synchronous decoding. A span is a stretch of frames (a beat or part of
+// one) decoded as one observation: its chroma is the mean of its frames, and
+// it counts as `frames`^spanEvidenceExponent frames of evidence (frames of one
+// chord are far from independent, so less than their number). A chord lasts
+// an exponential time of mean meanChordSeconds, so it survives a span of d s
+// with probability exp(-d / meanChordSeconds). Chord changes then fall on span
+// boundaries, where harmony moves, and a passing note inside a beat is
+// outvoted by the rest of the beat.
+struct ChromaSpan {
+    double start = 0.0;    // s
+    double end = 0.0;      // s
+    ChromaFrame chroma;    // mean of the frames whose centres lie in [start, end)
+    int frames = 0;        // how many
+    int key = -1;          // local key index 0..23 (key_finder.hpp) for the context bias; -1: none
+};
+
+// Frames pooled between consecutive `boundaries` (s, increasing; the first
+// span starts at boundaries.front()). Frames outside are dropped; a span
+// holding no frame centre is merged into the next one.
+std::vector<ChromaSpan> poolChroma(std::span<const ChromaFrame> frames, std::span<const double> boundaries);
+
+// Span boundaries from beats: each inter-beat interval cut into `subdivisions`
+// equal parts; before the first beat, after the last and over gaps longer than
+// maxSpanSeconds, spans of at most maxSpanSeconds. Covers [0, duration].
+std::vector<double> spanBoundaries(std::span<const double> beats, double duration, int subdivisions,
+                                   double maxSpanSeconds);
+
+// Offline Viterbi over spans.
+std::vector<ChordSegment> decodeChordSpans(const ChordModel& model, std::span<const ChromaSpan> spans);
+
+// Causal fixed-lag Viterbi over spans: span i is decided once a span ending
+// at or after spans[i].end + lagSeconds has arrived (so a decision comes at
+// most lagSeconds after its span ends). Appends (span index, state).
+class OnlineSpanDecoder {
+public:
+    OnlineSpanDecoder(const ChordModel& model, double lagSeconds);
+    void push(const ChromaSpan& span, std::vector<std::pair<std::size_t, std::size_t>>& decided);
+    void finish(std::vector<std::pair<std::size_t, std::size_t>>& decided);
+
+private:
+    void decideUpTo(std::size_t last, std::vector<std::pair<std::size_t, std::size_t>>& decided);
+    const ChordModel& m_model;
+    double m_lag;
+    std::size_t m_spans = 0;
+    std::size_t m_decided = 0;
+    std::vector<double> m_score, m_next, m_emit;
+    std::vector<double> m_ends;                       // ring: end time of each pending span
+    std::vector<std::vector<std::uint16_t>> m_back;   // ring of back-pointers
+    std::vector<std::size_t> m_trace;                 // scratch for trace-back
+};
+
+std::vector<ChordSegment> decodeChordSpansOnline(const ChordModel& model, std::span<const ChromaSpan> spans,
+                                                 double lagSeconds);
 
 // Causal fixed-lag Viterbi: push frames as they come; each call returns the
 // frames decided so far (frame index, state), `lag` frames behind the input.

@@ -44,6 +44,13 @@ std::array<double, 24> keyLogLikelihoods(const std::array<double, 12>& distribut
 Key estimateGlobalKey(std::span<const ChromaFrame> frames, const KeyConfig& config = {});
 std::vector<KeySegment> estimateLocalKeys(std::span<const ChromaFrame> frames, const KeyConfig& config = {});
 
+// Causal keys, one per frame (key index, -1 before any sound): the key of the
+// chroma heard so far, each frame's distribution weighted by
+// exp(-age / timeConstantSeconds). For live music, where the local-key HMM
+// (which looks ahead) cannot run.
+std::vector<int> estimateRunningKeys(std::span<const ChromaFrame> frames, double timeConstantSeconds,
+                                     const KeyConfig& config = {});
+
 // The local key in force at time t (the first or last segment outside them).
 Key keyAt(std::span<const KeySegment> keys, double time);
 

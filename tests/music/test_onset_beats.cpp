@@ -1,0 +1,116 @@
+// Beats from note onsets (the MIDI path's tracker) on onset lists the tests
+// make: steady note patterns at 40-200 BPM, the same with a performer's
+// timing jitter and a slow tempo drift, and the tempo-map check that tells a
+// quantised score from a recorded performance.
+#include "swarmpaint/music/analyzer.hpp"
+#include "swarmpaint/music/beat_tracker.hpp"
+#include "swarmpaint/music/midi_file.hpp"
+#include "swarmpaint/music/onset_beats.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace swarmpaint::music {
+namespace {
+
+// A bar-long pattern of onsets: a strong beat note plus weaker eighths, at
+// `bpm`, for `seconds`; timing jitter (s, standard deviation) and a tempo that
+// drifts by `drift` (share, e.g. 0.1 = 10 % faster at the end).
+std::vector<std::pair<double, double>> pattern(double bpm, double seconds, double jitter, double drift, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> j(0.0, jitter);
+    std::vector<std::pair<double, double>> out;
+    double t = 0.5, beat = 0;
+    while (t < seconds) {
+        const double period = 60.0 / (bpm * (1.0 + drift * t / seconds));
+        out.emplace_back(t + (jitter > 0 ? j(rng) : 0.0), static_cast<long>(beat) % 4 == 0 ? 1.0 : 0.7);
+        out.emplace_back(t + 0.5 * period + (jitter > 0 ? j(rng) : 0.0), 0.4);
+        t += period;
+        beat += 1;
+    }
+    return out;
+}
+
+double tempoOf(const OnsetBeats& b) { return estimateTempoFromBeats(b.beats, 0.0).bpm; }
+
+// The tempo found is the pattern's or a related level (x2, x1/2, x3, x1/3), within 4 %.
+bool relatedLevel(double found, double truth) {
+    for (double f : {1.0, 2.0, 0.5, 3.0, 1.0 / 3.0}) {
+        if (std::abs(found / (truth * f) - 1.0) < 0.04) return true;
+    }
+    return false;
+}
+
+class OnsetTempi : public ::testing::TestWithParam<double> {};
+
+TEST_P(OnsetTempi, SteadyPatternGivesItsTempoOrARelatedLevel) {
+    const double bpm = GetParam();
+    const auto b = trackBeatsFromOnsets(pattern(bpm, 40.0, 0.0, 0.0, 1), 40.5);
+    ASSERT_GT(b.beats.size(), 10u);
+    EXPECT_TRUE(relatedLevel(tempoOf(b), bpm)) << tempoOf(b);
+}
+
+TEST_P(OnsetTempi, JitterAndDriftStillGiveTheTempo) {
+    // 15 ms jitter and a 10 % accelerando: the median tempo is the pattern's
+    // median (about 5 % above the start), within 4 % at a related level.
+    const double bpm = GetParam();
+    const auto b = trackBeatsFromOnsets(pattern(bpm, 40.0, 0.015, 0.1, 2), 40.5);
+    EXPECT_TRUE(relatedLevel(tempoOf(b), bpm * 1.05)) << tempoOf(b);
+}
+
+INSTANTIATE_TEST_SUITE_P(Bpm, OnsetTempi, ::testing::Values(40.0, 60.0, 90.0, 120.0, 160.0, 200.0),
+                         [](const ::testing::TestParamInfo<double>& p) {
+                             return std::to_string(static_cast<int>(p.param)) + "bpm";
+                         });
+
+TEST(OnsetBeats, BeatsFallOnTheOnsets) {
+    const auto onsets = pattern(100.0, 30.0, 0.0, 0.0, 3);
+    const auto b = trackBeatsFromOnsets(onsets, 30.5);
+    ASSERT_GT(b.beats.size(), 20u);
+    // Tolerance: 20 ms (two envelope samples) from some onset, for 90 % of the beats.
+    std::size_t near = 0;
+    for (double t : b.beats) {
+        for (const auto& o : onsets) {
+            if (std::abs(o.first - t) < 0.02) {
+                ++near;
+                break;
+            }
+        }
+    }
+    EXPECT_GE(static_cast<double>(near), 0.9 * static_cast<double>(b.beats.size()));
+}
+
+TEST(OnsetBeats, TooFewOnsetsGiveNoBeats) {
+    const std::vector<std::pair<double, double>> two{{0.5, 1.0}, {1.0, 1.0}};
+    EXPECT_TRUE(trackBeatsFromOnsets(two, 2.0).beats.empty());
+    EXPECT_TRUE(trackBeatsFromOnsets({}, 0.0).beats.empty());
+}
+
+MidiFile notesAt(const std::vector<std::pair<double, double>>& onsets) {
+    MidiFile m;
+    m.tempos.push_back({0.0, 0, 500000.0});   // 120 BPM
+    for (const auto& [t, w] : onsets) m.notes.push_back({t, t + 0.2, 60, static_cast<int>(40 + 80 * w), 0, 0});
+    m.duration = onsets.back().first + 1.0;
+    return m;
+}
+
+TEST(OnsetBeats, TempoMapCheckTellsAScoreFromAPerformance) {
+    // On the grid of the 120 BPM map: eighths and triplets.
+    std::vector<std::pair<double, double>> grid;
+    for (int k = 0; k < 200; ++k) grid.emplace_back(0.25 * k + (k % 5 == 0 ? 1.0 / 6.0 : 0.0), 1.0);
+    EXPECT_TRUE(tempoMapFitsOnsets(notesAt(grid)));
+    // A performance at 97 BPM with jitter, recorded against the same map.
+    EXPECT_FALSE(tempoMapFitsOnsets(notesAt(pattern(97.0, 60.0, 0.02, 0.05, 4))));
+}
+
+TEST(OnsetBeats, PerformanceMidiGetsItsTempoFromTheOnsets) {
+    // Notes at 84 BPM (with jitter) in a file whose map says 120 BPM.
+    const Analysis a = analyseMidi(notesAt(pattern(84.0, 60.0, 0.01, 0.0, 5)));
+    EXPECT_TRUE(relatedLevel(a.tempoBpm, 84.0)) << a.tempoBpm;
+    EXPECT_GT(a.beats.size(), 40u);
+}
+
+}  // namespace
+}  // namespace swarmpaint::music
