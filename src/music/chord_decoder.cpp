@@ -110,7 +110,11 @@ ChordModel::ChordModel(const ChordModelConfig& config) : m_config(config) {
             for (int pc = 0; pc < 12; ++pc) {
                 if ((tones & (1u << pc)) && !(degrees & (1u << ((pc - tonic + 12) % 12)))) ++outside;
             }
-            m_keyBias[static_cast<std::size_t>(k) * m_chords.size() + s] = static_cast<float>(-config.keyPenalty * outside);
+            const int degree = (c.root - tonic + 12) % 12;
+            const bool tonicChord = degree == 0 && c.quality == (minor ? ChordQuality::Min : ChordQuality::Maj);
+            const bool dominantChord = degree == 7 && (c.quality == ChordQuality::Maj || c.quality == ChordQuality::Dom7);
+            const double bonus = tonicChord || dominantChord ? config.tonicDominantBonus : 0.0;
+            m_keyBias[static_cast<std::size_t>(k) * m_chords.size() + s] = static_cast<float>(bonus - config.keyPenalty * outside);
         }
     }
     // Switching: leave with probability 1/(frames per chord), enter a state in

@@ -51,6 +51,10 @@ struct ChordModelConfig {
     // when the frame or span carries a key. Chromatic chords still win on
     // clear evidence; melodic notes no longer turn I into a sus4 or an aug.
     double keyPenalty = 0.3;
+    // Log-likelihood per frame given to the key's tonic and dominant chords
+    // (I and V/V7 in major; i, V and V7 in minor, any inversion), the two
+    // poles of tonal harmony, when a key is known.
+    double tonicDominantBonus = 0.5;
     // The quality and inversion priors also weigh on every frame, times this:
     // a rare reading (sus4, aug, a 6th chord, an inversion) must be borne out
     // by the chroma throughout, not only where it begins.
