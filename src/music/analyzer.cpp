@@ -88,24 +88,27 @@ Analysis analyseFrames(const MusicFeatures& f, const AnalysisOptions& o) {
 
 }  // namespace
 
-double chooseBeatLevel(double trackedBpm, double medianChordSeconds) {
+double chooseBeatLevel(double trackedBpm, double medianChordSeconds, const BeatLevelConfig& c) {
     if (!(trackedBpm > 0.0)) return 0.0;
     const double factors[] = {0.25, 1.0 / 3.0, 0.5, 1.0, 2.0, 3.0};
     double best = trackedBpm, bestScore = -1e300;
     for (double f : factors) {
         const double bpm = trackedBpm * f;
         if (bpm < 20.0 || bpm > 300.0) continue;
-        // Prior on beat tempi: log-normal around 100 BPM, about an octave wide.
-        const double octaves = std::log2(bpm / 100.0);
-        double score = -0.5 * octaves * octaves / (0.7 * 0.7);
-        // Harmonic rhythm: chords usually last one to four beats.
+        const bool ternary = f == 3.0 || f == 1.0 / 3.0;
+        if (ternary && c.ternaryPenalty >= 1e3) continue;
+        // Prior on beat tempi: log-normal around priorBpm.
+        const double octaves = std::log2(bpm / c.priorBpm);
+        double score = -0.5 * octaves * octaves / (c.priorOctaves * c.priorOctaves);
+        // Harmonic rhythm: chords usually last one to four beats (beatsPerChord).
         if (medianChordSeconds > 0.0) {
             const double beatsPerChord = medianChordSeconds * bpm / 60.0;
-            const double o2 = std::log2(beatsPerChord / 2.0);
-            score += -0.5 * o2 * o2 / (1.0 * 1.0);
+            const double o2 = std::log2(beatsPerChord / c.beatsPerChord);
+            score += -0.5 * o2 * o2 / (c.rhythmOctaves * c.rhythmOctaves);
         }
         // aubio's own level is right more often than not on fast music.
-        if (f == 1.0) score += 0.3;
+        if (f == 1.0) score += c.trackerBonus;
+        if (ternary) score -= c.ternaryPenalty;
         if (score > bestScore) {
             bestScore = score;
             best = bpm;
@@ -134,6 +137,8 @@ MusicFeatures extractAudioFeatures(std::span<const float> samples, const Progres
     chroma.finish();
     chroma.takeFrames(f.frames);
     f.beats = beats.beats();
+    f.onsetEnvelope = beats.onsetEnvelope();
+    f.onsetRate = beats.rate() / beats.hop();
     return f;
 }
 
@@ -206,11 +211,36 @@ MusicFeatures extractMidiFeatures(const MidiFile& midi) {
     return f;
 }
 
+namespace {
+
+std::vector<double> onsetTrackedBeats(const MusicFeatures& f, const OnsetBeatConfig& config) {
+    std::vector<std::pair<double, double>> onsets;
+    onsets.reserve(f.onsetEnvelope.size());
+    for (std::size_t k = 0; k < f.onsetEnvelope.size(); ++k) {
+        const double v = f.onsetEnvelope[k];
+        if (v > 0.0) onsets.emplace_back(static_cast<double>(k + 1) / f.onsetRate, v);
+    }
+    return trackBeatsFromOnsets(onsets, f.duration, config).beats;
+}
+
+}  // namespace
+
 Analysis analyseFeatures(const MusicFeatures& features, const AnalysisOptions& options) {
-    Analysis a = analyseFrames(features, options);
-    a.beats = features.beats;
+    const bool haveEnvelope = !features.onsetEnvelope.empty() && features.onsetRate > 0.0;
+    std::vector<double> tracked;
+    if (haveEnvelope && (options.onsetBeatsForTempo || options.onsetBeatsForChords)) tracked = onsetTrackedBeats(features, options.onsetBeats);
+    MusicFeatures spanSource;   // the features with the beats the chord spans follow
+    const MusicFeatures* chordFeatures = &features;
+    if (haveEnvelope && options.onsetBeatsForChords) {
+        spanSource.duration = features.duration;
+        spanSource.frames = features.frames;
+        spanSource.beats = tracked;
+        chordFeatures = &spanSource;
+    }
+    Analysis a = analyseFrames(*chordFeatures, options);
+    a.beats = haveEnvelope && options.onsetBeatsForTempo ? tracked : features.beats;
     const TempoEstimate tempo = estimateTempoFromBeats(a.beats, features.duration);
-    a.tempoBpm = chooseBeatLevel(tempo.bpm, medianChordSeconds(a.segments));
+    a.tempoBpm = chooseBeatLevel(tempo.bpm, medianChordSeconds(a.segments), options.beatLevel);
     const double scale = tempo.bpm > 0.0 ? a.tempoBpm / tempo.bpm : 1.0;
     for (const auto& [t, bpm] : tempo.curve) a.tempoCurve.emplace_back(t, bpm * scale);
     return a;

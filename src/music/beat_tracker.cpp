@@ -21,6 +21,15 @@ struct TempoDeleter {
 struct VectorDeleter {
     void operator()(fvec_t* vector) const { del_fvec(vector); }
 };
+struct PvocDeleter {
+    void operator()(aubio_pvoc_t* p) const { del_aubio_pvoc(p); }
+};
+struct SpecdescDeleter {
+    void operator()(aubio_specdesc_t* p) const { del_aubio_specdesc(p); }
+};
+struct CvecDeleter {
+    void operator()(cvec_t* p) const { del_cvec(p); }
+};
 
 bool isPowerOfTwo(int n) { return n > 0 && (n & (n - 1)) == 0; }
 
@@ -44,6 +53,13 @@ struct BeatTracker::Impl {
     std::size_t fill = 0;         // samples waiting in input
     std::size_t processed = 0;    // samples given to process()
     std::vector<double> beats;
+    // Onset envelope: spectral flux of each hop (the same window and hop as
+    // the tempo tracker), for our own beat tracker.
+    std::unique_ptr<aubio_pvoc_t, PvocDeleter> pvoc;
+    std::unique_ptr<aubio_specdesc_t, SpecdescDeleter> flux;
+    std::unique_ptr<cvec_t, CvecDeleter> grain;
+    std::unique_ptr<fvec_t, VectorDeleter> fluxOut;
+    std::vector<float> envelope;
 };
 
 BeatTracker::BeatTracker(double rate, int hop, int window) : m_impl(std::make_unique<Impl>()) {
@@ -69,6 +85,15 @@ BeatTracker::BeatTracker(double rate, int hop, int window) : m_impl(std::make_un
                                                  " Hz, hop " + std::to_string(hop) + ", window " + std::to_string(window));
     }
     d.beats.reserve(kReservedBeats);
+    d.pvoc.reset(new_aubio_pvoc(static_cast<uint_t>(window), static_cast<uint_t>(hop)));
+    d.flux.reset(new_aubio_specdesc("specflux", static_cast<uint_t>(window)));
+    d.grain.reset(new_cvec(static_cast<uint_t>(window)));
+    d.fluxOut.reset(new_fvec(1));
+    if (!d.pvoc || !d.flux || !d.grain || !d.fluxOut) {
+        throw InputError("beat tracker", "", "aubio cannot make an onset detector for window " + std::to_string(window));
+    }
+    // 10 minutes at 86 hops per second before the envelope reallocates.
+    d.envelope.reserve(static_cast<std::size_t>(600.0 * rate / hop));
 }
 
 BeatTracker::~BeatTracker() = default;
@@ -87,6 +112,9 @@ void BeatTracker::process(std::span<const float> samples) {
         d.processed += take;
         if (d.fill < hop) break;
         d.fill = 0;
+        aubio_pvoc_do(d.pvoc.get(), d.input.get(), d.grain.get());
+        aubio_specdesc_do(d.flux.get(), d.grain.get(), d.fluxOut.get());
+        d.envelope.push_back(d.fluxOut->data[0]);
         aubio_tempo_do(d.tempo.get(), d.input.get(), d.output.get());
         if (d.output->data[0] == 0.0f) continue;
         // aubio_tempo_get_last: the beat in samples from the start, minus aubio's
@@ -98,6 +126,7 @@ void BeatTracker::process(std::span<const float> samples) {
 }
 
 const std::vector<double>& BeatTracker::beats() const { return m_impl->beats; }
+const std::vector<float>& BeatTracker::onsetEnvelope() const { return m_impl->envelope; }
 double BeatTracker::lastBpm() const { return static_cast<double>(aubio_tempo_get_bpm(m_impl->tempo.get())); }
 double BeatTracker::confidence() const { return static_cast<double>(aubio_tempo_get_confidence(m_impl->tempo.get())); }
 double BeatTracker::rate() const { return m_impl->rate; }
@@ -130,7 +159,23 @@ TempoEstimate estimateTempoFromBeats(const std::vector<double>& beats, double du
 
     TempoEstimate estimate;
     if (intervals.empty()) return estimate;
-    estimate.bpm = 60.0 / median(lengths);
+    // The global tempo from spans of kSpan intervals: beat times come on a
+    // grid (aubio's 11.6 ms hop, a 10 ms onset envelope), so single intervals
+    // take only a few values (at 130 BPM, 0.46 s +- 2 % steps) and their
+    // median is off by up to a step; a span of four averages that out while
+    // the median still ignores a spurious or missing beat.
+    constexpr std::size_t kSpan = 4;
+    if (sorted.size() > 2 * kSpan) {
+        std::vector<double> spans;
+        std::vector<double> unique{sorted.front()};
+        for (double b : sorted) {
+            if (b > unique.back()) unique.push_back(b);
+        }
+        for (std::size_t k = kSpan; k < unique.size(); ++k) spans.push_back((unique[k] - unique[k - kSpan]) / kSpan);
+        estimate.bpm = spans.empty() ? 60.0 / median(lengths) : 60.0 / median(spans);
+    } else {
+        estimate.bpm = 60.0 / median(lengths);
+    }
 
     const double end = duration > 0.0 && std::isfinite(duration) ? duration : sorted.back();
     const auto windowTempo = [&](double from, double to, bool closed) {

@@ -41,27 +41,42 @@ std::vector<double> onsetEnvelope(std::span<const std::pair<double, double>> ons
 double estimatePeriod(const std::vector<double>& env, const OnsetBeatConfig& c) {
     const auto minLag = static_cast<std::size_t>(std::floor(60.0 * c.envelopeRate / c.maxBpm));
     const auto maxLag = static_cast<std::size_t>(std::ceil(60.0 * c.envelopeRate / c.minBpm));
-    if (env.size() < 2 * maxLag || minLag < 1) return 0.0;
-    std::vector<double> acc(maxLag + 2, 0.0);
+    if (env.size() < 2 * maxLag || minLag < 2) return 0.0;
+    const std::size_t topLag = 2 * maxLag + 2;   // the double of every period
+    std::vector<double> acc(topLag + 1, 0.0);
     const auto window = std::max<std::size_t>(2 * maxLag, static_cast<std::size_t>(c.windowSeconds * c.envelopeRate));
     const std::size_t hop = window / 2;
-    std::vector<double> local(maxLag + 2);
+    std::vector<double> local(topLag + 1);
     for (std::size_t start = 0; start + maxLag < env.size(); start += hop) {
         const std::size_t end = std::min(env.size(), start + window);
         double zero = 0.0;
         for (std::size_t i = start; i < end; ++i) zero += env[i] * env[i];
         if (zero <= 0.0) continue;
-        for (std::size_t lag = minLag - 1; lag <= maxLag + 1; ++lag) {
+        for (std::size_t lag = minLag / 2; lag <= topLag; ++lag) {
             double s = 0.0;
             for (std::size_t i = start; i + lag < end; ++i) s += env[i] * env[i + lag];
             local[lag] = s / zero;
         }
-        for (std::size_t lag = minLag - 1; lag <= maxLag + 1; ++lag) acc[lag] += local[lag];
+        for (std::size_t lag = minLag / 2; lag <= topLag; ++lag) acc[lag] += local[lag];
     }
+    // Autocorrelation at a fractional lag (linear interpolation); 0 outside.
+    auto at = [&](double lag) {
+        if (lag < 0.0) return 0.0;
+        const auto i = static_cast<std::size_t>(lag);
+        if (i + 1 >= acc.size()) return 0.0;
+        const double f = lag - static_cast<double>(i);
+        return (1.0 - f) * acc[i] + f * acc[i + 1];
+    };
+    // A beat period is also confirmed by its half and its double (the pulse
+    // below it and the bar above): in duple music a period of three pulses
+    // (a dotted beat) has nothing at its half, so a stream of even eighths is
+    // not read in dotted quarters just because they sit nearer the prior.
     auto weighted = [&](std::size_t lag) {
         const double bpm = 60.0 * c.envelopeRate / static_cast<double>(lag);
         const double o = std::log2(bpm / c.priorBpm) / c.priorOctaves;
-        return acc[lag] * std::exp(-0.5 * o * o);
+        const auto l = static_cast<double>(lag);
+        const double strength = acc[lag] + c.levelWeight * (at(0.5 * l) + at(2.0 * l));
+        return strength * std::exp(-0.5 * o * o);
     };
     std::size_t best = 0;
     double bestScore = 0.0;

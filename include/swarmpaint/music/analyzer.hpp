@@ -12,6 +12,7 @@
 #include "swarmpaint/music/chord_decoder.hpp"
 #include "swarmpaint/music/harmonic_function.hpp"
 #include "swarmpaint/music/key_finder.hpp"
+#include "swarmpaint/music/onset_beats.hpp"
 
 #include <functional>
 #include <span>
@@ -23,6 +24,16 @@ namespace swarmpaint::music {
 
 struct MidiFile;
 
+// Weights of the metrical-level choice (chooseBeatLevel).
+struct BeatLevelConfig {
+    double priorBpm = 100.0;          // centre of the log-normal prior on beat tempi, BPM
+    double priorOctaves = 0.7;        // its width, octaves
+    double beatsPerChord = 2.0;       // the harmonic rhythm expected, beats per chord change
+    double rhythmOctaves = 1.0;       // how far it may stray, octaves
+    double trackerBonus = 0.3;        // log-score for keeping the tracker's own level
+    double ternaryPenalty = 0.0;      // log-score against x3 and x1/3 (>= 1000: never)
+};
+
 struct AnalysisOptions {
     bool online = false;          // causal chord decoding (for live music)
     double lagSeconds = 0.5;      // the online decoder's decision delay, s
@@ -33,6 +44,13 @@ struct AnalysisOptions {
     // s: memory of the causal key estimate that gives the online decoder its
     // key context (the offline decoder uses the local-key HMM).
     double runningKeySeconds = 20.0;
+    // Audio: beats from our onset tracker (trackBeatsFromOnsets on the
+    // spectral-flux envelope) for the tempo and for the chord spans, instead
+    // of aubio's tracker.
+    bool onsetBeatsForTempo = true;
+    bool onsetBeatsForChords = false;   // measured: aubio's beats place the chord spans slightly better
+    BeatLevelConfig beatLevel;
+    OnsetBeatConfig onsetBeats;   // our onset beat tracker (audio when onsetBeatsFor*, MIDI performances)
     double maxSpanSeconds = 0.5;  // s: longer inter-beat gaps are cut into spans this long at most
     ChordModelConfig chords;
     KeyConfig keys;
@@ -66,6 +84,10 @@ struct MusicFeatures {
     double duration = 0.0;                 // s
     std::vector<ChromaFrame> frames;       // every kChromaHop samples at kAnalysisRate
     std::vector<double> beats;             // s: aubio's beats (audio) or onset-tracked beats (MIDI)
+    // Audio: spectral flux per hop of aubio's tracker (onsetRate per second,
+    // value k at the end of hop k); empty for MIDI.
+    std::vector<float> onsetEnvelope;
+    double onsetRate = 0.0;                // Hz
 };
 
 // Samples between chroma frames at kAnalysisRate (46 ms).
@@ -91,7 +113,7 @@ Analysis analyseMidi(const MidiFile& midi, const AnalysisOptions& options = {});
 // music. Picks the multiple or division of `trackedBpm` (x 1/4, 1/3, 1/2, 1,
 // 2, 3) most plausible as the beat, given the median time between chord
 // changes (harmony moves once or twice a bar, rarely faster than the beat).
-double chooseBeatLevel(double trackedBpm, double medianChordSeconds);
+double chooseBeatLevel(double trackedBpm, double medianChordSeconds, const BeatLevelConfig& config = {});
 
 // The segments as a .lab file (start end label, seconds, Harte labels).
 std::string toLab(const Analysis& analysis);

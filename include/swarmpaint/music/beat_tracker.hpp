@@ -16,7 +16,7 @@ namespace swarmpaint::music {
 // beats found do not depend on how the stream is cut into blocks.
 //
 // All memory is taken at construction; process() allocates nothing, except
-// when the beat list outgrows the room reserved for it (a few thousand beats).
+// when the beat list or the onset envelope outgrows the room reserved for it (a few thousand beats, 10 minutes of envelope).
 //
 // aubio reports no beat in a hop it considers silent (below -90 dB), so
 // digital silence, also between the clicks of a synthetic click track, gives
@@ -38,6 +38,9 @@ public:
 
     // Beat times so far, in s from the first sample processed, increasing.
     const std::vector<double>& beats() const;
+    // Spectral flux (aubio's "specflux" onset function) of every hop so far:
+    // value k belongs to the window ending at sample (k + 1) * hop. >= 0.
+    const std::vector<float>& onsetEnvelope() const;
     // aubio's current tempo estimate in BPM (0 before it has one).
     double lastBpm() const;
     // aubio's confidence in that estimate (0 when it has none; not bounded by 1).
@@ -57,7 +60,8 @@ struct TempoEstimate {
     std::vector<std::pair<double, double>> curve;     // (t s, bpm): window centre, the window's median tempo
 };
 
-// Median inter-beat interval over all beats, and over sliding windows of
+// Tempo over all beats: the median of (b[k+4] - b[k]) / 4 with more than 8
+// beats, else the median inter-beat interval; and the median interval over sliding windows of
 // `window` s moved by `hop` s from 0 (windows [s, s + window) holding both
 // beats of an interval; a window with no interval gives no curve point; when
 // the piece is shorter than one window, one window covers it). `beats` are

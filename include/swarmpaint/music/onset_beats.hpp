@@ -9,8 +9,9 @@
 //      a few tens of ms).
 //   2. The beat period: the autocorrelation of the envelope over windows of
 //      windowSeconds (each window's normalised, then summed, so that a
-//      rubato performance still shows one peak per level), times a
-//      log-normal prior on the tempo around priorBpm.
+//      rubato performance still shows one peak per level), plus levelWeight
+//      times its values at half and twice the period, times a log-normal
+//      prior on the tempo around priorBpm.
 //   3. Beats: the path through the envelope maximising onset strength minus
 //      tightness * log(interval / period)^2 at each step (dynamic programming
 //      over the envelope samples), so the beats follow the tempo as it drifts.
@@ -27,9 +28,12 @@ struct OnsetBeatConfig {
     double minBpm = 30.0;           // tempo search range, beats per minute
     double maxBpm = 240.0;
     double priorBpm = 100.0;        // centre of the log-normal tempo prior, BPM
-    double priorOctaves = 1.0;      // its standard deviation, octaves
+    double priorOctaves = 2.0;      // its standard deviation, octaves (wide: the level check below does most of the work)
     double windowSeconds = 8.0;     // s: autocorrelation window (hop: half of it)
-    double tightness = 50.0;        // weight of a beat interval's deviation from the period (per log^2)
+    double tightness = 100.0;       // weight of a beat interval's deviation from the period (per log^2)
+    // Weight of the autocorrelation at half and twice a candidate period in
+    // its strength (0 = the period's own autocorrelation only).
+    double levelWeight = 0.5;
 };
 
 struct OnsetBeats {
