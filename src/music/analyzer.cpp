@@ -158,6 +158,11 @@ double quartersAt(const MidiFile& midi, double t) {
 
 }  // namespace
 
+// Onsets recurring after dotted quarters at least this much more often than
+// after quarters mark a compound metre (6/8, 9/8, 12/8). Measured on the dev
+// score MIDIs: compound 0.99-1.14 (most >= 1.02), simple metres 0.52-1.01.
+constexpr double kCompoundRatio = 1.015;
+
 bool tempoMapFitsOnsets(const MidiFile& midi) {
     if (midi.notes.size() < 16) return true;
     // An onset fits when it lies within 15 ms of a sixteenth or a triplet
@@ -181,6 +186,25 @@ bool tempoMapFitsOnsets(const MidiFile& midi) {
         fit += ok ? 1u : 0u;
     }
     return static_cast<double>(fit) >= 0.6 * static_cast<double>(midi.notes.size());
+}
+
+bool looksCompound(const MidiFile& midi) {
+    // Onset positions in 1/24 quarters (sixteenths and triplets are whole).
+    std::vector<long> pos;
+    pos.reserve(midi.notes.size());
+    for (const auto& n : midi.notes) pos.push_back(std::lround(quartersAt(midi, n.start) * 24.0));
+    std::sort(pos.begin(), pos.end());
+    pos.erase(std::unique(pos.begin(), pos.end()), pos.end());
+    if (pos.size() < 16) return false;
+    // Share of onset positions with another onset `lag` later.
+    auto coincidence = [&](long lag) {
+        std::size_t n = 0;
+        for (long p : pos) n += std::binary_search(pos.begin(), pos.end(), p + lag) ? 1u : 0u;
+        return static_cast<double>(n) / static_cast<double>(pos.size());
+    };
+    const double binary = coincidence(24) + coincidence(48);    // one and two quarters
+    const double ternary = coincidence(36) + coincidence(72);   // one and two dotted quarters
+    return ternary > kCompoundRatio * binary;
 }
 
 MusicFeatures extractMidiFeatures(const MidiFile& midi) {
@@ -260,7 +284,7 @@ Analysis analyseMidi(const MidiFile& midi, const AnalysisOptions& options) {
     Analysis a = analyseFrames(f, options);
     a.beats = f.beats;
     // Tempo from the file's own tempo map: the time-weighted median of the
-    // quarter-note tempo.
+    // quarter-note tempo, or of the dotted quarter in a compound metre.
     {
         std::vector<std::pair<double, double>> spans;   // (bpm, seconds)
         for (std::size_t i = 0; i < midi.tempos.size(); ++i) {
@@ -281,7 +305,8 @@ Analysis analyseMidi(const MidiFile& midi, const AnalysisOptions& options) {
                 break;
             }
         }
-        a.tempoBpm = qpm;
+        // The beat of a compound metre is the dotted quarter.
+        a.tempoBpm = looksCompound(midi) ? qpm / 1.5 : qpm;
     }
     return a;
 }

@@ -605,6 +605,30 @@ TEST(BeatTracking, BeatsDoNotDependOnTheBlockSize) {
     }
 }
 
+TEST(BeatTracking, OnsetEnvelopePeaksAtTheClicks) {
+    const Samples x = clickTrack(100.0, 12.0);
+    BeatTracker tracker;
+    tracker.process(x);
+    const auto& env = tracker.onsetEnvelope();
+    // One value per 512-sample hop.
+    ASSERT_EQ(env.size(), x.size() / 512);
+    // Tolerance: the largest value of each 0.6 s beat comes in a hop ending
+    // from the click to 3 hops plus one 1024-sample window (58 ms) after it.
+    for (int beat = 1; beat < 18; ++beat) {
+        const double click = 0.5 + 0.6 * beat;
+        const auto from = static_cast<std::size_t>((click - 0.25) * kAnalysisRate / 512.0);
+        const auto to = std::min(env.size(), static_cast<std::size_t>((click + 0.3) * kAnalysisRate / 512.0));
+        std::size_t peak = from;
+        for (std::size_t k = from; k < to; ++k) {
+            if (env[k] > env[peak]) peak = k;
+        }
+        const double peakEnd = static_cast<double>(peak + 1) * 512.0 / kAnalysisRate;   // end of that hop, s
+        EXPECT_GE(peakEnd, click - 1e-9) << beat;
+        EXPECT_LE(peakEnd, click + 3.0 * 512.0 / kAnalysisRate + 1024.0 / kAnalysisRate) << beat;
+    }
+    for (float v : env) EXPECT_GE(v, 0.0f);
+}
+
 TEST(BeatTracking, StreamingAFileThroughASinkGivesTheSameBeats) {
     const fs::path path = testing::scratchDir("audio_beat_sink") / "clicks.wav";
     writeWav(path.string(), clickTrack(90.0, 15.0), kAnalysisRate);

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -103,6 +104,36 @@ TEST(OnsetBeats, TempoMapCheckTellsAScoreFromAPerformance) {
     EXPECT_TRUE(tempoMapFitsOnsets(notesAt(grid)));
     // A performance at 97 BPM with jitter, recorded against the same map.
     EXPECT_FALSE(tempoMapFitsOnsets(notesAt(pattern(97.0, 60.0, 0.02, 0.05, 4))));
+}
+
+// A score at 120 quarters per minute: in 6/8 (quarter + eighth, then three
+// eighths, per dotted-quarter pair) and in 2/4 (eighths and sixteenths).
+MidiFile scoreOnGrid(bool compound) {
+    MidiFile m;
+    m.tempos.push_back({0.0, 0, 500000.0});
+    double q = 0.0;   // quarters
+    for (int bar = 0; bar < 32; ++bar) {
+        const std::vector<double> rhythm = compound ? std::vector<double>{1.0, 0.5, 0.5, 0.5, 0.5}
+                                                    : std::vector<double>{0.5, 0.5, 0.25, 0.25, 0.5};
+        for (double d : rhythm) {
+            m.notes.push_back({q * 0.5, (q + d) * 0.5, 60 + bar % 5, 80, 0, 0});
+            if (q == std::floor(q / (compound ? 1.5 : 1.0)) * (compound ? 1.5 : 1.0)) {
+                m.notes.push_back({q * 0.5, (q + d) * 0.5, 48, 80, 0, 0});   // bass on each beat
+            }
+            q += d;
+        }
+    }
+    std::sort(m.notes.begin(), m.notes.end(), [](const MidiNote& a, const MidiNote& b) { return a.start < b.start; });
+    m.duration = q * 0.5;
+    return m;
+}
+
+TEST(OnsetBeats, CompoundMetreGivesTheDottedQuarterBeat) {
+    EXPECT_TRUE(looksCompound(scoreOnGrid(true)));
+    EXPECT_FALSE(looksCompound(scoreOnGrid(false)));
+    // The score's tempo: 120 quarters = 80 dotted quarters per minute in 6/8.
+    EXPECT_NEAR(analyseMidi(scoreOnGrid(true)).tempoBpm, 80.0, 1e-6);
+    EXPECT_NEAR(analyseMidi(scoreOnGrid(false)).tempoBpm, 120.0, 1e-6);
 }
 
 TEST(OnsetBeats, PerformanceMidiGetsItsTempoFromTheOnsets) {

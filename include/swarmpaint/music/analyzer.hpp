@@ -101,6 +101,10 @@ MusicFeatures extractMidiFeatures(const MidiFile& midi);
 // True when at least 60 % of the onsets lie within 15 ms of the tempo map's
 // sixteenth or triplet-eighth grid, i.e. the map describes the music.
 bool tempoMapFitsOnsets(const MidiFile& midi);
+// True when, on the tempo map's quarter grid, onsets recur after one and two
+// dotted quarters clearly more often than after one and two quarters: a
+// compound metre, whose beat is the dotted quarter.
+bool looksCompound(const MidiFile& midi);
 // Chords, keys, functions and tempo from features (audio or MIDI alike).
 Analysis analyseFeatures(const MusicFeatures& features, const AnalysisOptions& options = {});
 
