@@ -47,8 +47,17 @@ std::vector<ChordSegment> decode(const ChordModel& model, const MusicFeatures& f
     return decodeChordsOnline(model, frames, lag);
 }
 
+// The cadential 6-4: the key's tonic triad over its fifth reads as V.
+Chord readCadentialSixFour(const Chord& c, const Key& key) {
+    const ChordQuality tonic = key.minor ? ChordQuality::Min : ChordQuality::Maj;
+    if (c.root == key.tonic && c.quality == tonic && c.bassInterval() == 7) {
+        return makeChord((key.tonic + 7) % 12, ChordQuality::Maj);
+    }
+    return c;
+}
+
 // Turns decoded chords into segments with their local key and harmonic function.
-void attachKeysAndFunctions(Analysis& a, const std::vector<ChordSegment>& chords) {
+void attachKeysAndFunctions(Analysis& a, const std::vector<ChordSegment>& chords, bool sixFour) {
     for (const auto& c : chords) {
         AnalysedSegment s;
         s.start = c.start;
@@ -56,6 +65,7 @@ void attachKeysAndFunctions(Analysis& a, const std::vector<ChordSegment>& chords
         if (s.end <= s.start) continue;
         s.chord = c.chord;
         s.key = keyAt(a.localKeys, 0.5 * (s.start + s.end));
+        if (sixFour) s.chord = readCadentialSixFour(s.chord, s.key);
         s.function = classify(s.chord, s.key);
         s.confidence = c.confidence;
         a.segments.push_back(s);
@@ -82,7 +92,7 @@ Analysis analyseFrames(const MusicFeatures& f, const AnalysisOptions& o) {
     a.globalKey = estimateGlobalKey(frames, o.keys);
     a.localKeys = estimateLocalKeys(frames, o.keys);
     const auto chords = decode(model, f, a.localKeys, o);
-    attachKeysAndFunctions(a, chords);
+    attachKeysAndFunctions(a, chords, f.symbolic ? o.cadentialSixFourMidi : o.cadentialSixFourAudio);
     return a;
 }
 
@@ -211,6 +221,7 @@ MusicFeatures extractMidiFeatures(const MidiFile& midi) {
     MusicFeatures f;
     f.duration = midi.duration;
     f.frames = midiChroma(midi, kHop, kAnalysisRate);
+    f.symbolic = true;
     if (tempoMapFitsOnsets(midi) && !midi.tempos.empty()) {
         // The file's own beat grid: quarter notes through the tempo map.
         const double total = quartersAt(midi, midi.duration);
@@ -257,6 +268,7 @@ Analysis analyseFeatures(const MusicFeatures& features, const AnalysisOptions& o
     const MusicFeatures* chordFeatures = &features;
     if (haveEnvelope && options.onsetBeatsForChords) {
         spanSource.duration = features.duration;
+        spanSource.symbolic = features.symbolic;
         spanSource.frames = features.frames;
         spanSource.beats = tracked;
         chordFeatures = &spanSource;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -115,6 +116,41 @@ TEST(Analyzer, LabHasOneLinePerSegment) {
     const std::string lab = toLab(a);
     EXPECT_EQ(static_cast<std::size_t>(std::count(lab.begin(), lab.end(), '\n')), a.segments.size());
     EXPECT_EQ(lab.rfind("0.000000\t", 0), 0u);
+}
+
+TEST(Analyzer, CadentialSixFourReadsAsTheDominantInMidi) {
+    // I IV I64 V7 I in C major, 2 s each, 4 times: the I64 (C E G over G)
+    // must come out as G:maj, as analysts label it.
+    MidiFile m;
+    m.tempos.push_back({0.0, 0, 500000.0});
+    const std::vector<std::vector<int>> chords{{48, 60, 64, 67}, {53, 60, 65, 69}, {43, 60, 64, 67}, {43, 59, 62, 65, 67}, {48, 60, 64, 67}};
+    double t = 0.0;
+    for (int rep = 0; rep < 4; ++rep) {
+        for (const auto& c : chords) {
+            for (int p : c) m.notes.push_back({t, t + 1.95, p, 80, 0, 0});
+            t += 2.0;
+        }
+    }
+    m.duration = t;
+    std::sort(m.notes.begin(), m.notes.end(), [](const MidiNote& a, const MidiNote& b) { return a.start < b.start; });
+    const Analysis a = analyseMidi(m);
+    ASSERT_EQ(toString(a.globalKey), "C major");
+    const auto expected = [](double time) {
+        switch (static_cast<int>(time / 2.0) % 5) {
+            case 1: return makeChord(5, ChordQuality::Maj);
+            case 2: return makeChord(7, ChordQuality::Maj);
+            case 3: return makeChord(7, ChordQuality::Dom7, 0);
+            default: return makeChord(0, ChordQuality::Maj);
+        }
+    };
+    // Tolerance: 85 % of the time (chord edges); the V7 over G is in root position.
+    EXPECT_GE(agreement(a, expected), 0.85);
+    AnalysisOptions plain;
+    plain.cadentialSixFourMidi = false;
+    const Analysis b = analyseMidi(m, plain);
+    bool sawSixFour = false;
+    for (const auto& s : b.segments) sawSixFour = sawSixFour || toHarte(s.chord) == "C:maj/5";
+    EXPECT_TRUE(sawSixFour);
 }
 
 TEST(BeatLevel, SlowMusicIsNotReadAtFourTimesItsBeat) {

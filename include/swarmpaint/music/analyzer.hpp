@@ -49,6 +49,13 @@ struct AnalysisOptions {
     // of aubio's tracker.
     bool onsetBeatsForTempo = true;
     bool onsetBeatsForChords = false;   // measured: aubio's beats place the chord spans slightly better
+    // Read the local tonic triad with its fifth in the bass (I 6-4 / i 6-4)
+    // as the dominant: the cadential 6-4, whose sixth and fourth are
+    // suspensions of V's fifth and third (C E G over G in C major is V).
+    // Measured on dev: MIDI majmin +0.011, audio -0.009 (the audio bass
+    // chroma finds a 6-4 where there is none too often), so MIDI only.
+    bool cadentialSixFourMidi = true;
+    bool cadentialSixFourAudio = false;
     BeatLevelConfig beatLevel;
     OnsetBeatConfig onsetBeats;   // our onset beat tracker (audio when onsetBeatsFor*, MIDI performances)
     double maxSpanSeconds = 0.5;  // s: longer inter-beat gaps are cut into spans this long at most
@@ -88,6 +95,7 @@ struct MusicFeatures {
     // value k at the end of hop k); empty for MIDI.
     std::vector<float> onsetEnvelope;
     double onsetRate = 0.0;                // Hz
+    bool symbolic = false;                 // from MIDI: exact notes, exact bass
 };
 
 // Samples between chroma frames at kAnalysisRate (46 ms).
