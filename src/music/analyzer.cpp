@@ -127,10 +127,11 @@ double chooseBeatLevel(double trackedBpm, double medianChordSeconds, const BeatL
     return best;
 }
 
-MusicFeatures extractAudioFeatures(std::span<const float> samples, const ProgressFn& progress) {
+MusicFeatures extractAudioFeatures(std::span<const float> samples, const ProgressFn& progress,
+                                   const ChromaConfig& chromaConfig) {
     MusicFeatures f;
     f.duration = static_cast<double>(samples.size()) / kAnalysisRate;
-    ChromaConfig cc;
+    ChromaConfig cc = chromaConfig;
     cc.sampleRate = kAnalysisRate;
     cc.hop = kHop;
     ChromaExtractor chroma(cc);

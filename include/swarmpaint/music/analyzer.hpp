@@ -102,7 +102,10 @@ struct MusicFeatures {
 inline constexpr int kChromaHop = 2048;
 
 // Mono samples at kAnalysisRate.
-MusicFeatures extractAudioFeatures(std::span<const float> samples, const ProgressFn& progress = {});
+// `chroma`: the chroma settings (its sampleRate and hop are set here to
+// kAnalysisRate and kChromaHop).
+MusicFeatures extractAudioFeatures(std::span<const float> samples, const ProgressFn& progress = {},
+                                   const ChromaConfig& chroma = {});
 // MIDI: chroma from the notes; beats from the tempo map when the notes sit on
 // its grid (a score), else tracked from the note onsets (a performance).
 MusicFeatures extractMidiFeatures(const MidiFile& midi);

@@ -36,7 +36,7 @@ struct ChordModelConfig {
     bool inversions = true;
     double trebleWeight = 3.0;       // concentration of the treble term per ~46 ms frame
     double bassWeight = 1.0;         // concentration of the bass term per frame
-    double toneFloor = 0.25;         // share of the treble profile outside the chord's tones (real chroma carries passing notes and partials)
+    double toneFloor = 0.2;          // share of the treble profile outside the chord's tones (real chroma carries passing notes and partials)
     double bassFloor = 0.35;         // share of the bass profile off the bass note
     double meanChordSeconds = 1.2;   // expected time between chord changes
     double frameSeconds = 2048.0 / 44100.0;   // the chroma hop

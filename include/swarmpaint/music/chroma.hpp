@@ -118,10 +118,12 @@ struct ChromaConfig {
     double trebleHigh = 84;
     double trebleTaper = 12;
     // MIDI pitches: bass chroma takes notes fully from bassLow to bassHigh
-    // (E1..G2, where bass notes of piano music lie), fading to 0 over
-    // bassTaper semitones (so a note is out from bassHigh + bassTaper = G3 up).
+    // (E1..C3, where bass notes of piano music lie, Alberti basses included),
+    // fading to 0 over bassTaper semitones (so a note is out from bassHigh +
+    // bassTaper = C4 up). C3 rather than G2: dev audio majmin +0.004,
+    // functions +0.007, key +0.005.
     double bassLow = 28;
-    double bassHigh = 43;
+    double bassHigh = 48;
     double bassTaper = 12;
     // Dimensionless >= 0: bass chroma weighs a note by
     // exp(-bassLowestEmphasis * (bass-weighted activation below it) / (largest
