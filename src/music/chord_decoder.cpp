@@ -30,7 +30,7 @@ double qualityPrior(ChordQuality q, const ChordModelConfig& c) {
     switch (q) {
         case ChordQuality::Maj: return 0.0;
         case ChordQuality::Min: return c.minPrior;
-        case ChordQuality::Dom7:
+        case ChordQuality::Dom7: return c.dominantSeventhPrior;
         case ChordQuality::Maj7:
         case ChordQuality::Min7: return c.seventhPrior;
         case ChordQuality::Dim:

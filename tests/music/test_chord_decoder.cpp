@@ -76,8 +76,18 @@ TEST(ChordDecoder, CleanChromaGivesEveryChord) {
     EXPECT_GE(frameAccuracy(decodeChords(model, p.frames), p), 0.97);
 }
 
+// The decoder's machinery with all three seventh chords equally likely, and
+// each a little less likely than a triad (the default priors follow tonal
+// music, where the 7 chord is common and maj7 and min7 are rare; they are
+// measured on the dev corpus, not here).
+ChordModelConfig evenSevenths() {
+    ChordModelConfig c;
+    c.seventhPrior = c.dominantSeventhPrior = -0.7;
+    return c;
+}
+
 TEST(ChordDecoder, NoisyChromaStillGivesTheChords) {
-    const ChordModel model;
+    const ChordModel model(evenSevenths());
     const Piece p = progression(allChords(), 1.5, 0.5, 2);
     EXPECT_GE(frameAccuracy(decodeChords(model, p.frames), p), 0.90);
 }
@@ -192,7 +202,7 @@ TEST(ChordSpans, PoolingAveragesTheFramesOfEachSpan) {
 }
 
 TEST(ChordSpans, BeatSynchronousDecodingGivesTheChords) {
-    const ChordModel model;
+    const ChordModel model(evenSevenths());
     // Noisy frames, chords changing on beats of 0.5 s: pooling over half beats.
     const Piece p = progression(allChords(), 1.0, 0.6, 11);
     const auto spans = poolChroma(p.frames, spanBoundaries(beatsOf(p, 1.0), p.frames.back().time + kHop, 2, 0.5));

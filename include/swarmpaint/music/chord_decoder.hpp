@@ -65,7 +65,11 @@ struct ChordModelConfig {
     // diminishedPrior: dim, dim7, hdim7 (functional chords of common-practice
     // harmony: leading-tone chords); otherPrior: aug, maj6, min6, sus4 (mostly
     // surface readings of suspensions and added tones).
-    double minPrior = -0.2, seventhPrior = -0.7, diminishedPrior = -0.8, otherPrior = -1.6, inversionPrior = -0.2;
+    // dominantSeventhPrior: the 7 chord (V7 and applied dominants, common in
+    // tonal music); seventhPrior: maj7 and min7 (rarer, and often a triad
+    // with a passing or suspended tone).
+    double minPrior = -0.2, dominantSeventhPrior = -0.2, seventhPrior = -1.2, diminishedPrior = -0.8, otherPrior = -1.6,
+           inversionPrior = -0.2;
 };
 
 class ChordModel {
