@@ -117,6 +117,12 @@ ChordModel::ChordModel(const ChordModelConfig& config) : m_config(config) {
             m_keyBias[static_cast<std::size_t>(k) * m_chords.size() + s] = static_cast<float>(bonus - config.keyPenalty * outside);
         }
     }
+    m_rootGroup.resize(m_chords.size());
+    for (std::size_t s = 0; s < m_chords.size(); ++s) {
+        m_rootGroup[s] = static_cast<std::uint8_t>(m_chords[s].isNoChord() ? 12 : m_chords[s].root);
+    }
+    m_motion[5] = config.fallingFifthBonus;
+    m_motion[7] = config.risingFifthBonus;
     // Switching: leave with probability 1/(frames per chord), enter a state in
     // proportion to exp(prior).
     const double leave = config.frameSeconds / config.meanChordSeconds;
@@ -167,15 +173,42 @@ void viterbiStep(const ChordModel& model, double logStay, double logLeave, std::
     for (std::size_t s = 1; s < n; ++s) {
         if (score[s] > score[best]) best = s;
     }
+    // With a root-motion model: the best predecessor of each root group
+    // (13: 12 roots and N), then the best move into each root.
+    std::array<std::size_t, 13> moveFrom{};
+    std::array<double, 13> moveScore{};
+    const bool motion = model.hasRootMotion();
+    if (motion) {
+        std::array<std::size_t, 13> groupBest{};
+        std::array<bool, 13> seen{};
+        for (std::size_t s = 0; s < n; ++s) {
+            const std::size_t g = model.rootGroup(s);
+            if (!seen[g] || score[s] > score[groupBest[g]]) groupBest[g] = s;
+            seen[g] = true;
+        }
+        for (std::size_t to = 0; to < 13; ++to) {
+            moveFrom[to] = best;
+            moveScore[to] = score[best];
+            for (std::size_t g = 0; g < 12; ++g) {
+                if (!seen[g] || to == 12) continue;
+                const double v = score[groupBest[g]] + model.motionBonus(static_cast<int>((to + 12 - g) % 12));
+                if (v > moveScore[to]) {
+                    moveScore[to] = v;
+                    moveFrom[to] = groupBest[g];
+                }
+            }
+        }
+    }
     for (std::size_t s = 0; s < n; ++s) {
         const double stay = score[s] + logStay;
-        const double move = score[best] + logLeave + model.logPrior(s);
+        const std::size_t from = motion ? moveFrom[model.rootGroup(s)] : best;
+        const double move = (motion ? moveScore[model.rootGroup(s)] : score[best]) + logLeave + model.logPrior(s);
         if (stay >= move) {
             next[s] = emit[s] + stay;
             back[s] = static_cast<std::uint16_t>(s);
         } else {
             next[s] = emit[s] + move;
-            back[s] = static_cast<std::uint16_t>(best);
+            back[s] = static_cast<std::uint16_t>(from);
         }
     }
 }

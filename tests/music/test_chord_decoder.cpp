@@ -254,5 +254,33 @@ TEST(ChordSpans, KeyContextPrefersTheDiatonicReading) {
     EXPECT_EQ(toHarte(with[0].chord), "D:min7");
 }
 
+TEST(ChordSpans, FallingFifthDecidesAnAmbiguousResolution) {
+    // Four spans of a clear G7, then four whose chroma lies between C:maj and
+    // E:min (E and G strong, B a little stronger than C): after G7 the
+    // falling fifth makes it C.
+    auto span = [](double start, std::array<float, 12> treble, int bass) {
+        ChromaSpan s;
+        s.start = start;
+        s.end = start + 0.25;
+        s.frames = 5;
+        s.chroma.treble = treble;
+        s.chroma.bass[static_cast<std::size_t>(bass)] = 1.0f;
+        s.chroma.energy = 1.0f;
+        return s;
+    };
+    std::vector<ChromaSpan> spans;
+    for (int k = 0; k < 4; ++k) spans.push_back(span(0.25 * k, {0, 0, 0.8f, 0, 0, 0.7f, 0, 1.0f, 0, 0, 0, 0.8f}, 7));
+    for (int k = 4; k < 8; ++k) spans.push_back(span(0.25 * k, {0.5f, 0, 0, 0, 1.0f, 0, 0, 1.0f, 0, 0, 0, 0.55f}, 4));
+    ChordModelConfig plain;
+    plain.fallingFifthBonus = 0.0;
+    const auto without = decodeChordSpans(ChordModel(plain), spans);
+    const auto with = decodeChordSpans(ChordModel(), spans);
+    ASSERT_FALSE(without.empty());
+    ASSERT_FALSE(with.empty());
+    EXPECT_EQ(without.back().chord.root, 4) << toHarte(without.back().chord);   // E:min
+    EXPECT_EQ(with.back().chord.root, 0) << toHarte(with.back().chord);         // C
+    EXPECT_EQ(with.front().chord.root, 7);
+}
+
 }  // namespace
 }  // namespace swarmpaint::music

@@ -55,6 +55,13 @@ struct ChordModelConfig {
     // (I and V/V7 in major; i, V and V7 in minor, any inversion), the two
     // poles of tonal harmony, when a key is known.
     double tonicDominantBonus = 0.5;
+    // Log bonus of a chord change whose root falls a fifth (rises a fourth:
+    // V -> I, ii -> V, the strongest progression of tonal harmony) or rises a
+    // fifth (I -> V, IV -> I). 0 = every change alike. Dev audio with 2 for
+    // the falling fifth: majmin +0.006, sevenths +0.006; a rising-fifth bonus
+    // added nothing.
+    double fallingFifthBonus = 2.0;
+    double risingFifthBonus = 0.0;
     // The quality and inversion priors also weigh on every frame, times this:
     // a rare reading (sus4, aug, a 6th chord, an inversion) must be borne out
     // by the chroma throughout, not only where it begins.
@@ -104,6 +111,15 @@ private:
     std::vector<double> m_logPrior;
     std::vector<float> m_keyBias;   // 24 x states
     std::vector<double> m_framePrior;   // framePriorWeight x the state's prior
+    std::vector<std::uint8_t> m_rootGroup;   // root 0..11 of each state, 12 for N
+    std::array<double, 12> m_motion{};       // log bonus by root interval (semitones up)
+
+public:
+    // Root group of a state (0..11 the root, 12 for N) and the bonus of a
+    // change by `interval` semitones up between roots.
+    std::uint8_t rootGroup(std::size_t state) const { return m_rootGroup[state]; }
+    double motionBonus(int interval) const { return m_motion[static_cast<std::size_t>(interval)]; }
+    bool hasRootMotion() const { return m_config.fallingFifthBonus != 0.0 || m_config.risingFifthBonus != 0.0; }
     double m_logStay = 0.0;
 };
 
