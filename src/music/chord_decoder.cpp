@@ -63,6 +63,7 @@ ChordModel::ChordModel(const ChordModelConfig& config) : m_config(config) {
     SP_ASSERT(config.toneFloor > 0.0 && config.toneFloor < 1.0, "toneFloor in (0, 1)");
     SP_ASSERT(config.bassFloor > 0.0 && config.bassFloor < 1.0, "bassFloor in (0, 1)");
     SP_ASSERT(config.meanChordSeconds > config.frameSeconds, "chords last longer than a frame");
+    SP_ASSERT(config.noChordFlatHigh > config.noChordFlatLow, "flatness range increasing");
     std::vector<double> prior;
     m_chords.push_back(Chord{});   // N
     prior.push_back(config.otherPrior);
@@ -131,7 +132,9 @@ ChordModel::ChordModel(const ChordModelConfig& config) : m_config(config) {
     for (std::size_t s = 0; s < prior.size(); ++s) weights[s] = prior[s];
     const double norm = logSumExp(weights);
     m_framePrior.resize(prior.size());
-    for (std::size_t s = 0; s < prior.size(); ++s) m_framePrior[s] = config.framePriorWeight * prior[s];
+    // N's evidence is its own (flat profile, quiet frames, noChordPenalty):
+    // its entry prior is not charged per frame.
+    for (std::size_t s = 0; s < prior.size(); ++s) m_framePrior[s] = s == kNoChord ? 0.0 : config.framePriorWeight * prior[s];
     m_logEnter.resize(prior.size());
     m_logPrior.resize(prior.size());
     for (std::size_t s = 0; s < prior.size(); ++s) {
@@ -148,6 +151,14 @@ void ChordModel::emissions(const ChromaFrame& frame, std::span<double> out) cons
     // of the energy relative to the silence level.
     const double e = static_cast<double>(frame.energy);
     const double quiet = e <= 0.0 ? 1.0 : 1.0 / (1.0 + std::pow(e / m_config.silenceEnergy, 2.0));
+    // Shape of the treble chroma: mean / max (1/12 for one pitch class, 1 when flat).
+    double tMax = 0.0, tMean = 0.0;
+    for (std::size_t i = 0; i < 12; ++i) {
+        tMax = std::max(tMax, t[i]);
+        tMean += t[i] / 12.0;
+    }
+    const double flatness = tMax > 0.0 ? tMean / tMax : 1.0;
+    const double shaped = std::clamp((m_config.noChordFlatHigh - flatness) / (m_config.noChordFlatHigh - m_config.noChordFlatLow), 0.0, 1.0);
     for (std::size_t s = 0; s < m_chords.size(); ++s) {
         double treble = 0.0, bass = 0.0;
         for (std::size_t i = 0; i < 12; ++i) {
@@ -155,7 +166,7 @@ void ChordModel::emissions(const ChromaFrame& frame, std::span<double> out) cons
             bass += b[i] * static_cast<double>(m_logBass[s][i]);
         }
         double score = m_config.trebleWeight * treble + m_config.bassWeight * bass + m_framePrior[s];
-        if (s == kNoChord) score += 20.0 * quiet - m_config.noChordPenalty * (1.0 - quiet);
+        if (s == kNoChord) score += 20.0 * quiet - m_config.noChordPenalty * shaped * (1.0 - quiet);
         out[s] = score;
     }
 }

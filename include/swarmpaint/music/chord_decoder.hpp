@@ -44,7 +44,13 @@ struct ChordModelConfig {
     // Log-likelihood per frame taken from N in frames that are not quiet: N's
     // flat profile otherwise wins every frame whose chroma is spread out
     // (arpeggios, runs, dense textures), where a chord still sounds.
-    double noChordPenalty = 1.0;
+    double noChordPenalty = 2.0;
+    // ... but only where the treble chroma has a shape: the penalty fades out
+    // as the chroma's mean / max grows from flatLow to flatHigh. Noise and
+    // clusters give flat chroma (frames of white noise: median 0.36, pooled
+    // spans flatter still); piano music 0.18 (median), 0.34 (99th percentile).
+    double noChordFlatLow = 0.35;
+    double noChordFlatHigh = 0.5;
     // Musical context: log-likelihood per frame taken from a chord for each of
     // its tones (bass included) outside the scale of the local key (major:
     // the diatonic scale; minor: natural minor plus the raised 6th and 7th),
