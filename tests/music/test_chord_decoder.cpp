@@ -254,6 +254,33 @@ TEST(ChordSpans, KeyContextPrefersTheDiatonicReading) {
     EXPECT_EQ(toHarte(with[0].chord), "D:min7");
 }
 
+TEST(ChordDecoder, FlatLoudChromaIsNoChordShapedChromaIsAChord) {
+    // Loud frames whose chroma is nearly flat (noise: every pitch class
+    // 0.75..1) are N; the same loudness with a triad standing out (tones 1,
+    // the rest up to 0.3: a dense texture) is that triad.
+    const ChordModel model;
+    std::mt19937 rng(21);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    std::vector<ChromaFrame> flat(60), shaped(60);
+    for (std::size_t k = 0; k < flat.size(); ++k) {
+        flat[k].time = shaped[k].time = static_cast<double>(k) * kHop;
+        flat[k].energy = shaped[k].energy = 0.1f;
+        for (std::size_t i = 0; i < 12; ++i) {
+            flat[k].treble[i] = 0.75f + 0.25f * u(rng);
+            flat[k].bass[i] = u(rng);
+            const bool tone = i == 2 || i == 5 || i == 9;   // D minor
+            shaped[k].treble[i] = tone ? 1.0f : 0.3f * u(rng);
+            shaped[k].bass[i] = i == 2 ? 1.0f : 0.2f * u(rng);
+        }
+    }
+    const auto n = decodeChords(model, flat);
+    ASSERT_EQ(n.size(), 1u);
+    EXPECT_TRUE(n[0].chord.isNoChord()) << toHarte(n[0].chord);
+    const auto c = decodeChords(model, shaped);
+    ASSERT_EQ(c.size(), 1u);
+    EXPECT_EQ(toHarte(c[0].chord), "D:min");
+}
+
 TEST(ChordSpans, FallingFifthDecidesAnAmbiguousResolution) {
     // Four spans of a clear G7, then four whose chroma lies between C:maj and
     // E:min (E and G strong, B a little stronger than C): after G7 the
