@@ -135,7 +135,7 @@ std::vector<KeySegment> estimateLocalKeys(std::span<const ChromaFrame> frames, c
         for (std::ptrdiff_t k = 0; k < count; ++k) {
             std::array<double, 12> sum{};
             for (std::ptrdiff_t j = std::max<std::ptrdiff_t>(0, k - half); j <= std::min(count - 1, k + half); ++j) {
-                for (std::size_t i = 0; i < 12; ++i) sum[i] += raw[static_cast<std::size_t>(j)][i];
+                for (std::size_t pc = 0; pc < 12; ++pc) sum[pc] += raw[static_cast<std::size_t>(j)][pc];
             }
             normalise(sum);
             blocks[static_cast<std::size_t>(k)].dist = sum;
@@ -196,6 +196,31 @@ std::vector<KeySegment> estimateLocalKeys(std::span<const ChromaFrame> frames, c
         }
     }
     out.back().end = std::max(out.back().end, frames.back().time);
+    return out;
+}
+
+std::vector<int> estimateRunningKeys(std::span<const ChromaFrame> frames, double timeConstantSeconds,
+                                     const KeyConfig& config) {
+    std::vector<int> out(frames.size(), -1);
+    std::array<double, 12> sum{};
+    double last = frames.empty() ? 0.0 : frames.front().time;
+    bool heard = false;
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+        const double decay = std::exp(-std::max(0.0, frames[k].time - last) / timeConstantSeconds);
+        last = frames[k].time;
+        const auto d = frameDistribution(frames[k], config.bassWeight);
+        double total = 0.0;
+        for (std::size_t i = 0; i < 12; ++i) {
+            sum[i] = sum[i] * decay + d[i];
+            total += sum[i];
+        }
+        heard = heard || total > 0.0;
+        if (!heard) continue;
+        std::array<double, 12> dist = sum;
+        normalise(dist);
+        const auto ll = keyLogLikelihoods(dist);
+        out[k] = static_cast<int>(std::max_element(ll.begin(), ll.end()) - ll.begin());
+    }
     return out;
 }
 

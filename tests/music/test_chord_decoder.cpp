@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 namespace swarmpaint::music {
@@ -75,8 +76,18 @@ TEST(ChordDecoder, CleanChromaGivesEveryChord) {
     EXPECT_GE(frameAccuracy(decodeChords(model, p.frames), p), 0.97);
 }
 
+// The decoder's machinery with all three seventh chords equally likely, and
+// each a little less likely than a triad (the default priors follow tonal
+// music, where the 7 chord is common and maj7 and min7 are rare; they are
+// measured on the dev corpus, not here).
+ChordModelConfig evenSevenths() {
+    ChordModelConfig c;
+    c.seventhPrior = c.dominantSeventhPrior = -0.7;
+    return c;
+}
+
 TEST(ChordDecoder, NoisyChromaStillGivesTheChords) {
-    const ChordModel model;
+    const ChordModel model(evenSevenths());
     const Piece p = progression(allChords(), 1.5, 0.5, 2);
     EXPECT_GE(frameAccuracy(decodeChords(model, p.frames), p), 0.90);
 }
@@ -145,6 +156,159 @@ TEST(ChordDecoder, OnlineDecidesEveryFrameOnceInOrder) {
     d.finish(decided);
     ASSERT_EQ(decided.size(), p.frames.size());
     for (std::size_t k = 0; k < decided.size(); ++k) EXPECT_EQ(decided[k].first, k);
+}
+
+// ---------------------------------------------------------------- spans
+
+// Two beats per chord of `progression(chords, secondsEach, ...)` (whose
+// chords last a whole number of frames), just before each chord's first frame.
+std::vector<double> beatsOf(const Piece& p, double secondsEach) {
+    const double beat = 0.5 * std::floor(secondsEach / kHop) * kHop;
+    std::vector<double> b;
+    for (double t = -0.5 * kHop; t < p.frames.back().time; t += beat) b.push_back(std::max(0.0, t));
+    return b;
+}
+
+TEST(ChordSpans, BoundariesCutBeatsAndFillGaps) {
+    const std::vector<double> beats{1.0, 1.5, 2.0, 4.0, 4.5};
+    const auto b = spanBoundaries(beats, 5.0, 2, 0.6);
+    // 0..1 in two spans <= 0.6 s; halves of 1..1.5, 1.5..2; 2..4 cut into
+    // max(2, ceil(2 / 0.6)) = 4; halves of 4..4.5; 4.5..5 one span.
+    const std::vector<double> expected{0.0, 0.5, 1.0, 1.25, 1.5, 1.75, 2.0, 2.5, 3.0, 3.5, 4.0, 4.25, 4.5, 5.0};
+    ASSERT_EQ(b.size(), expected.size());
+    for (std::size_t i = 0; i < b.size(); ++i) EXPECT_NEAR(b[i], expected[i], 1e-12) << i;
+    // No beats: even spans of at most maxSpanSeconds.
+    const auto none = spanBoundaries({}, 2.0, 2, 0.5);
+    EXPECT_EQ(none.size(), 5u);
+}
+
+TEST(ChordSpans, PoolingAveragesTheFramesOfEachSpan) {
+    std::vector<ChromaFrame> frames(10);
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+        frames[k].time = 0.1 * static_cast<double>(k);
+        frames[k].treble[k % 2] = 1.0f;
+        frames[k].energy = 1.0f;
+    }
+    // [0, 0.35): frames 0..3; [0.35, 0.36): none (joins the next); [0.36, 1.0): 4..9.
+    const std::vector<double> bounds{0.0, 0.35, 0.36, 1.0};
+    const auto spans = poolChroma(frames, bounds);
+    ASSERT_EQ(spans.size(), 2u);
+    EXPECT_EQ(spans[0].frames, 4);
+    EXPECT_NEAR(spans[0].chroma.treble[0], 0.5f, 1e-6);
+    EXPECT_NEAR(spans[1].start, 0.35, 1e-12);
+    EXPECT_NEAR(spans[1].end, 1.0, 1e-12);
+    EXPECT_EQ(spans[1].frames, 6);
+    EXPECT_NEAR(spans[1].chroma.energy, 1.0f, 1e-6);
+}
+
+TEST(ChordSpans, BeatSynchronousDecodingGivesTheChords) {
+    const ChordModel model(evenSevenths());
+    // Noisy frames, chords changing on beats of 0.5 s: pooling over half beats.
+    const Piece p = progression(allChords(), 1.0, 0.6, 11);
+    const auto spans = poolChroma(p.frames, spanBoundaries(beatsOf(p, 1.0), p.frames.back().time + kHop, 2, 0.5));
+    const double beatSync = frameAccuracy(decodeChordSpans(model, spans), p);
+    EXPECT_GE(beatSync, 0.93);
+    // The frame decoder on the same noise is no better (tolerance 0.02).
+    EXPECT_GE(beatSync, frameAccuracy(decodeChords(model, p.frames), p) - 0.02);
+}
+
+TEST(ChordSpans, OnlineSpanDecoderIsCloseToOfflineAndDecidesEachSpanOnce) {
+    const ChordModel model;
+    const Piece p = progression(allChords(), 1.0, 0.6, 12);
+    const auto spans = poolChroma(p.frames, spanBoundaries(beatsOf(p, 1.0), p.frames.back().time + kHop, 2, 0.5));
+    const double offline = frameAccuracy(decodeChordSpans(model, spans), p);
+    EXPECT_GE(frameAccuracy(decodeChordSpansOnline(model, spans, 0.5), p), offline - 0.05);
+    OnlineSpanDecoder d(model, 0.5);
+    std::vector<std::pair<std::size_t, std::size_t>> decided;
+    for (std::size_t k = 0; k < spans.size(); ++k) {
+        d.push(spans[k], decided);
+        // Every span ending at least 0.5 s before the newest one's end is decided.
+        for (std::size_t j = 0; j < k; ++j) {
+            if (spans[j].end + 0.5 <= spans[k].end - 1e-9) {
+                EXPECT_GT(decided.size(), j) << j << " at " << k;
+            }
+        }
+    }
+    d.finish(decided);
+    ASSERT_EQ(decided.size(), spans.size());
+    for (std::size_t k = 0; k < decided.size(); ++k) EXPECT_EQ(decided[k].first, k);
+}
+
+TEST(ChordSpans, KeyContextPrefersTheDiatonicReading) {
+    // D F# A C with a weak F# and some F: on the chroma alone D:7 wins; in C
+    // major (F# outside the scale) the diatonic D:min7 must win instead.
+    ChordModelConfig cfg;
+    cfg.keyPenalty = 2.0;
+    const ChordModel model(cfg);
+    ChromaSpan span;
+    span.start = 0.0;
+    span.end = 0.5;
+    span.frames = 10;
+    span.chroma.energy = 1.0f;
+    span.chroma.treble = {0.8f, 0, 1.0f, 0, 0, 0.55f, 0.6f, 0, 0, 1.0f, 0, 0};
+    span.chroma.bass[2] = 1.0f;
+    const auto without = decodeChordSpans(model, std::vector<ChromaSpan>{span});
+    span.key = 0;   // C major: F# is outside, F inside
+    const auto with = decodeChordSpans(model, std::vector<ChromaSpan>{span});
+    ASSERT_EQ(without.size(), 1u);
+    ASSERT_EQ(with.size(), 1u);
+    EXPECT_EQ(toHarte(without[0].chord), "D:7");
+    EXPECT_EQ(toHarte(with[0].chord), "D:min7");
+}
+
+TEST(ChordDecoder, FlatLoudChromaIsNoChordShapedChromaIsAChord) {
+    // Loud frames whose chroma is nearly flat (noise: every pitch class
+    // 0.75..1) are N; the same loudness with a triad standing out (tones 1,
+    // the rest up to 0.3: a dense texture) is that triad.
+    const ChordModel model;
+    std::mt19937 rng(21);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    std::vector<ChromaFrame> flat(60), shaped(60);
+    for (std::size_t k = 0; k < flat.size(); ++k) {
+        flat[k].time = shaped[k].time = static_cast<double>(k) * kHop;
+        flat[k].energy = shaped[k].energy = 0.1f;
+        for (std::size_t i = 0; i < 12; ++i) {
+            flat[k].treble[i] = 0.75f + 0.25f * u(rng);
+            flat[k].bass[i] = u(rng);
+            const bool tone = i == 2 || i == 5 || i == 9;   // D minor
+            shaped[k].treble[i] = tone ? 1.0f : 0.3f * u(rng);
+            shaped[k].bass[i] = i == 2 ? 1.0f : 0.2f * u(rng);
+        }
+    }
+    const auto n = decodeChords(model, flat);
+    ASSERT_EQ(n.size(), 1u);
+    EXPECT_TRUE(n[0].chord.isNoChord()) << toHarte(n[0].chord);
+    const auto c = decodeChords(model, shaped);
+    ASSERT_EQ(c.size(), 1u);
+    EXPECT_EQ(toHarte(c[0].chord), "D:min");
+}
+
+TEST(ChordSpans, FallingFifthDecidesAnAmbiguousResolution) {
+    // Four spans of a clear G7, then four whose chroma lies between C:maj and
+    // E:min (E and G strong, B a little stronger than C): after G7 the
+    // falling fifth makes it C.
+    auto span = [](double start, std::array<float, 12> treble, int bass) {
+        ChromaSpan s;
+        s.start = start;
+        s.end = start + 0.25;
+        s.frames = 5;
+        s.chroma.treble = treble;
+        s.chroma.bass[static_cast<std::size_t>(bass)] = 1.0f;
+        s.chroma.energy = 1.0f;
+        return s;
+    };
+    std::vector<ChromaSpan> spans;
+    for (int k = 0; k < 4; ++k) spans.push_back(span(0.25 * k, {0, 0, 0.8f, 0, 0, 0.7f, 0, 1.0f, 0, 0, 0, 0.8f}, 7));
+    for (int k = 4; k < 8; ++k) spans.push_back(span(0.25 * k, {0.5f, 0, 0, 0, 1.0f, 0, 0, 1.0f, 0, 0, 0, 0.55f}, 4));
+    ChordModelConfig plain;
+    plain.fallingFifthBonus = 0.0;
+    const auto without = decodeChordSpans(ChordModel(plain), spans);
+    const auto with = decodeChordSpans(ChordModel(), spans);
+    ASSERT_FALSE(without.empty());
+    ASSERT_FALSE(with.empty());
+    EXPECT_EQ(without.back().chord.root, 4) << toHarte(without.back().chord);   // E:min
+    EXPECT_EQ(with.back().chord.root, 0) << toHarte(with.back().chord);         // C
+    EXPECT_EQ(with.front().chord.root, 7);
 }
 
 }  // namespace

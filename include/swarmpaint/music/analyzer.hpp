@@ -12,6 +12,7 @@
 #include "swarmpaint/music/chord_decoder.hpp"
 #include "swarmpaint/music/harmonic_function.hpp"
 #include "swarmpaint/music/key_finder.hpp"
+#include "swarmpaint/music/onset_beats.hpp"
 
 #include <functional>
 #include <span>
@@ -23,9 +24,41 @@ namespace swarmpaint::music {
 
 struct MidiFile;
 
+// Weights of the metrical-level choice (chooseBeatLevel).
+struct BeatLevelConfig {
+    double priorBpm = 100.0;          // centre of the log-normal prior on beat tempi, BPM
+    double priorOctaves = 0.7;        // its width, octaves
+    double beatsPerChord = 2.0;       // the harmonic rhythm expected, beats per chord change
+    double rhythmOctaves = 1.0;       // how far it may stray, octaves
+    double trackerBonus = 0.3;        // log-score for keeping the tracker's own level
+    double ternaryPenalty = 0.0;      // log-score against x3 and x1/3 (>= 1000: never)
+};
+
 struct AnalysisOptions {
     bool online = false;          // causal chord decoding (for live music)
     double lagSeconds = 0.5;      // the online decoder's decision delay, s
+    // Beat-synchronous chord decoding: chroma pooled over parts of beats
+    // (see poolChroma); false = frame by frame.
+    bool beatSynchronous = true;
+    int beatSubdivisions = 2;     // spans per beat
+    // s: memory of the causal key estimate that gives the online decoder its
+    // key context (the offline decoder uses the local-key HMM).
+    double runningKeySeconds = 20.0;
+    // Audio: beats from our onset tracker (trackBeatsFromOnsets on the
+    // spectral-flux envelope) for the tempo and for the chord spans, instead
+    // of aubio's tracker.
+    bool onsetBeatsForTempo = true;
+    bool onsetBeatsForChords = false;   // measured: aubio's beats place the chord spans slightly better
+    // Read the local tonic triad with its fifth in the bass (I 6-4 / i 6-4)
+    // as the dominant: the cadential 6-4, whose sixth and fourth are
+    // suspensions of V's fifth and third (C E G over G in C major is V).
+    // Measured on dev: MIDI majmin +0.011, audio -0.009 (the audio bass
+    // chroma finds a 6-4 where there is none too often), so MIDI only.
+    bool cadentialSixFourMidi = true;
+    bool cadentialSixFourAudio = false;
+    BeatLevelConfig beatLevel;
+    OnsetBeatConfig onsetBeats;   // our onset beat tracker (audio when onsetBeatsFor*, MIDI performances)
+    double maxSpanSeconds = 0.5;  // s: longer inter-beat gaps are cut into spans this long at most
     ChordModelConfig chords;
     KeyConfig keys;
 };
@@ -51,6 +84,41 @@ struct Analysis {
 
 using ProgressFn = std::function<void(double fraction)>;
 
+// What the models read from a signal, before any decision: chroma frames and
+// beat times. Split from the analysis so that an evaluation or a benchmark can
+// decode the same features under several settings.
+struct MusicFeatures {
+    double duration = 0.0;                 // s
+    std::vector<ChromaFrame> frames;       // every kChromaHop samples at kAnalysisRate
+    std::vector<double> beats;             // s: aubio's beats (audio) or onset-tracked beats (MIDI)
+    // Audio: spectral flux per hop of aubio's tracker (onsetRate per second,
+    // value k at the end of hop k); empty for MIDI.
+    std::vector<float> onsetEnvelope;
+    double onsetRate = 0.0;                // Hz
+    bool symbolic = false;                 // from MIDI: exact notes, exact bass
+};
+
+// Samples between chroma frames at kAnalysisRate (46 ms).
+inline constexpr int kChromaHop = 2048;
+
+// Mono samples at kAnalysisRate.
+// `chroma`: the chroma settings (its sampleRate and hop are set here to
+// kAnalysisRate and kChromaHop).
+MusicFeatures extractAudioFeatures(std::span<const float> samples, const ProgressFn& progress = {},
+                                   const ChromaConfig& chroma = {});
+// MIDI: chroma from the notes; beats from the tempo map when the notes sit on
+// its grid (a score), else tracked from the note onsets (a performance).
+MusicFeatures extractMidiFeatures(const MidiFile& midi);
+// True when at least 60 % of the onsets lie within 15 ms of the tempo map's
+// sixteenth or triplet-eighth grid, i.e. the map describes the music.
+bool tempoMapFitsOnsets(const MidiFile& midi);
+// True when, on the tempo map's quarter grid, onsets recur after one and two
+// dotted quarters clearly more often than after one and two quarters: a
+// compound metre, whose beat is the dotted quarter.
+bool looksCompound(const MidiFile& midi);
+// Chords, keys, functions and tempo from features (audio or MIDI alike).
+Analysis analyseFeatures(const MusicFeatures& features, const AnalysisOptions& options = {});
+
 // Mono samples at kAnalysisRate.
 Analysis analyseAudio(std::span<const float> samples, const AnalysisOptions& options = {},
                       const ProgressFn& progress = {});
@@ -60,7 +128,7 @@ Analysis analyseMidi(const MidiFile& midi, const AnalysisOptions& options = {});
 // music. Picks the multiple or division of `trackedBpm` (x 1/4, 1/3, 1/2, 1,
 // 2, 3) most plausible as the beat, given the median time between chord
 // changes (harmony moves once or twice a bar, rarely faster than the beat).
-double chooseBeatLevel(double trackedBpm, double medianChordSeconds);
+double chooseBeatLevel(double trackedBpm, double medianChordSeconds, const BeatLevelConfig& config = {});
 
 // The segments as a .lab file (start end label, seconds, Harte labels).
 std::string toLab(const Analysis& analysis);
