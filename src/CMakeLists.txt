@@ -5,7 +5,7 @@
 
 configure_file(core/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 swarmpaint_add_module(core
-    SOURCES core/types.cpp core/error.cpp core/file.cpp ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
+    SOURCES core/types.cpp core/error.cpp core/file.cpp core/quiet_stderr.cpp ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
     PUBLIC_DEPS Eigen3::Eigen)
 
 # Music analysis (issue 3 builds on this): MIDI files for now.

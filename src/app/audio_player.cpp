@@ -1,12 +1,11 @@
 #include "swarmpaint/app/audio_player.hpp"
+#include "swarmpaint/core/quiet_stderr.hpp"
 
 #include <RtAudio.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
-#include <fcntl.h>
-#include <unistd.h>
 
 namespace swarmpaint::app {
 
@@ -18,32 +17,6 @@ struct AudioPlayer::Device {
 };
 
 namespace {
-
-// ALSA and PulseAudio print their own lines on stderr while RtAudio probes
-// for devices (a machine without a sound card gets a dozen); we report in
-// one notice instead, so stderr is muted around the probing.
-class QuietStderr {
-public:
-    QuietStderr() {
-        std::fflush(stderr);
-        m_saved = ::dup(2);
-        const int null = ::open("/dev/null", O_WRONLY);
-        if (m_saved >= 0 && null >= 0) ::dup2(null, 2);
-        if (null >= 0) ::close(null);
-    }
-    ~QuietStderr() {
-        std::fflush(stderr);
-        if (m_saved >= 0) {
-            ::dup2(m_saved, 2);
-            ::close(m_saved);
-        }
-    }
-    QuietStderr(const QuietStderr&) = delete;
-    QuietStderr& operator=(const QuietStderr&) = delete;
-
-private:
-    int m_saved = -1;
-};
 
 int callback(void* out, void* /*in*/, unsigned frames, double /*time*/, RtAudioStreamStatus /*status*/, void* user) {
     auto* player = static_cast<AudioPlayer*>(user);
@@ -57,7 +30,9 @@ AudioPlayer::AudioPlayer(bool useDevice) {
         m_notice = "sound is off (--mute)";
         return;
     }
-    QuietStderr quiet;
+    // ALSA and PulseAudio print a dozen lines of their own while RtAudio
+    // probes a machine without a sound card; we give one notice instead.
+    const QuietStderr quiet;
     try {
         m_device = std::make_unique<Device>();
         m_device->audio.showWarnings(false);   // its own stderr lines; we report in one notice
@@ -114,7 +89,7 @@ void AudioPlayer::load(std::vector<float> mono, double rate) {
     m_frame.store(0);
     m_silentBase = 0.0;
     if (m_output != Output::Device) return;
-    QuietStderr quiet;
+    const QuietStderr quiet;
     try {
         RtAudio::StreamParameters params;
         params.deviceId = m_device->audio.getDefaultOutputDevice();

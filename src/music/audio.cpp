@@ -1,4 +1,5 @@
 #include "swarmpaint/music/audio.hpp"
+#include "swarmpaint/core/quiet_stderr.hpp"
 
 #include "swarmpaint/core/error.hpp"
 #include "swarmpaint/music/audio_stream.hpp"
@@ -111,32 +112,8 @@ using MatrixPtr = std::unique_ptr<fmat_t, MatrixDeleter>;
 // The decoders behind aubio's backends (libmpg123, libsndfile, libav) write
 // their own warnings to stderr while they probe a file that is not theirs
 // ("Cannot read next header, a one-frame stream?"); our error says what is
-// wrong in one line instead. While one lives, file descriptor 2 goes to
-// /dev/null (opening a file takes milliseconds; the CLI is single-threaded
-// then).
-class QuietStderr {
-public:
-    QuietStderr() {
-        std::fflush(stderr);
-        m_saved = ::dup(2);
-        const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-        if (m_saved >= 0 && null >= 0) ::dup2(null, 2);
-        if (null >= 0) ::close(null);
-    }
-    ~QuietStderr() {
-        std::fflush(stderr);
-        if (m_saved >= 0) {
-            ::dup2(m_saved, 2);
-            ::close(m_saved);
-        }
-    }
-    QuietStderr(const QuietStderr&) = delete;
-    QuietStderr& operator=(const QuietStderr&) = delete;
-
-private:
-    int m_saved = -1;
-};
-
+// wrong in one line instead, so stderr is muted while a file opens
+// (QuietStderr; it takes milliseconds).
 // rate 0: the file's own rate.
 SourcePtr openSource(const std::string& path, uint_t rate, std::string& errors) {
     const CaptureAubioErrors capture;
