@@ -24,30 +24,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-    int code = -1;
-    std::string out;
-    std::string err;
-};
+using Result = swarmpaint::testing::CommandResult;
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+std::string slurp(const fs::path& p) { return swarmpaint::testing::readFile(p); }
 
 Result analyze(const std::string& file, const fs::path& dir) {
-    const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-    const std::string cmd = "cd '" + dir.string() + "' && '" SWARMPAINT_EXE "' analyze '" + file +
-                            "' --lab out.lab --json out.json --quiet >'" + out.string() + "' 2>'" + err.string() +
-                            "' </dev/null";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
+    return swarmpaint::testing::runCommand("'" SWARMPAINT_EXE "' analyze '" + file + "' --lab out.lab --json out.json --quiet", dir);
 }
 
 fs::path freshDir() {

@@ -18,26 +18,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-    int code = -1;
-    std::string err;
-};
+using Result = swarmpaint::testing::CommandResult;
 
 Result run(const std::string& args, const fs::path& dir) {
-    const fs::path err = dir / "stderr.txt";
     // No display, and a config folder inside the scratch directory.
-    const std::string cmd = "cd '" + dir.string() + "' && env -u DISPLAY -u WAYLAND_DISPLAY XDG_CONFIG_HOME='" + dir.string() +
-                            "/xdg' '" SWARMPAINT_EXE "' " + args + " >/dev/null 2>'" + err.string() + "' </dev/null";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream in(err);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    r.err = ss.str();
-    return r;
+    return swarmpaint::testing::runCommand("'" SWARMPAINT_EXE "' " + args, dir,
+                                           "env -u DISPLAY -u WAYLAND_DISPLAY XDG_CONFIG_HOME='" + dir.string() + "/xdg'");
 }
-
 
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <sstream>
+#include <sys/wait.h>
 
 namespace swarmpaint::testing {
 namespace {
@@ -136,6 +138,27 @@ ImageDiff compareImages(const canvas::Image8& a, const canvas::Image8& b, int ch
         return ::testing::AssertionFailure() << message.str();
     }
     return ::testing::AssertionSuccess();
+}
+
+std::string readFile(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+CommandResult runCommand(const std::string& commandLine, const std::filesystem::path& dir, const std::string& environment) {
+    const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
+    const std::string cmd = "cd '" + dir.string() + "' && " + environment + (environment.empty() ? "" : " ") + commandLine +
+                            " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
+    const int status = std::system(cmd.c_str());
+    CommandResult r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = readFile(out);
+    r.err = readFile(err);
+    std::filesystem::remove(out);
+    std::filesystem::remove(err);
+    return r;
 }
 
 }  // namespace swarmpaint::testing

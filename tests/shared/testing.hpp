@@ -36,4 +36,18 @@ ImageDiff compareImages(const canvas::Image8& a, const canvas::Image8& b, int ch
 ::testing::AssertionResult matchesGolden(const canvas::Image8& actual, const std::string& goldenName,
                                          int channelTolerance, double maxShare);
 
+// A file's whole contents ("" when it cannot be read).
+std::string readFile(const std::filesystem::path& path);
+
+// Runs `commandLine` through the shell in `dir` (stdin from /dev/null) and
+// collects its exit code (-1 if it did not exit normally), stdout and stderr.
+// `environment` is put in front, e.g. "env -u DISPLAY".
+struct CommandResult {
+    int code = -1;
+    std::string out;
+    std::string err;
+};
+CommandResult runCommand(const std::string& commandLine, const std::filesystem::path& dir,
+                         const std::string& environment = "");
+
 }  // namespace swarmpaint::testing
