@@ -68,15 +68,7 @@ CanvasTexture::~CanvasTexture() {
 void CanvasTexture::uploadAll(const canvas::Canvas& canvas) {
     m_converter.reset(canvas);
     m_lastUpload = m_converter.convert(canvas, {0, 0, m_converter.width(), m_converter.height()});
-    if (m_texture == 0) glGenTextures(1, &m_texture);
-    glBindTexture(GL_TEXTURE_2D, m_texture);
-    // Linear filtering: the canvas is usually shown smaller than its pixels.
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    gl::bindForUpload(m_texture);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, m_converter.width(), m_converter.height(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
                  m_converter.rgba().data());
 }

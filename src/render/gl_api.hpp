@@ -64,3 +64,21 @@
 #define glClipControl ::swarmpaint::render::gl::g_api.glClipControl
 #define glDrawElementsBaseVertex ::swarmpaint::render::gl::g_api.glDrawElementsBaseVertex
 #define glGetStringi ::swarmpaint::render::gl::g_api.glGetStringi
+
+namespace swarmpaint::render::gl {
+
+// Makes `texture` (0: a new one) the bound 2-D texture for a full upload:
+// linear filtering (the canvas is usually shown smaller than its pixels),
+// clamped edges, tightly packed RGBA rows.
+inline void bindForUpload(GLuint& texture) {
+    if (texture == 0) glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+}
+
+}  // namespace swarmpaint::render::gl
