@@ -16,7 +16,7 @@ pkg_check_modules(AUBIO REQUIRED IMPORTED_TARGET aubio)
 swarmpaint_add_module(music
     SOURCES music/midi_file.cpp music/chord.cpp music/harmonic_function.cpp music/chroma.cpp music/fft.cpp
             music/audio.cpp music/synth.cpp music/beat_tracker.cpp music/chord_decoder.cpp music/key_finder.cpp music/analyzer.cpp
-            music/onset_beats.cpp
+            music/onset_beats.cpp music/streaming_analyzer.cpp
     PUBLIC_DEPS swarmpaint::core
     PRIVATE_DEPS PkgConfig::AUBIO)
 

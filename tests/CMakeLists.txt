@@ -39,7 +39,7 @@ swarmpaint_add_test(test_app unit SOURCES app/test_music_painting.cpp app/test_l
 target_compile_definitions(test_cli PRIVATE SWARMPAINT_EXE="$<TARGET_FILE:swarmpaint>")
 add_dependencies(test_cli swarmpaint)
 swarmpaint_add_test(test_music unit SOURCES music/test_midi_file.cpp music/test_chord.cpp music/test_harmonic_function.cpp music/test_chroma.cpp music/test_audio.cpp
-    music/test_chord_decoder.cpp music/test_key_finder.cpp music/test_analyzer.cpp music/test_synth.cpp music/test_onset_beats.cpp DEPS swarmpaint::music)
+    music/test_chord_decoder.cpp music/test_key_finder.cpp music/test_analyzer.cpp music/test_synth.cpp music/test_onset_beats.cpp music/test_streaming_analyzer.cpp DEPS swarmpaint::music)
 swarmpaint_add_test(test_mapping unit SOURCES mapping/test_mapping.cpp DEPS swarmpaint::mapping)
 # The window: panel logic and scripted input with no GPU (unit), and
 # off-screen OSMesa screenshots (gl).

@@ -5,7 +5,9 @@
 #include "swarmpaint/core/error.hpp"
 #include "swarmpaint/music/analyzer.hpp"
 #include "swarmpaint/music/audio.hpp"
+#include "swarmpaint/music/audio_stream.hpp"
 #include "swarmpaint/music/midi_file.hpp"
+#include "swarmpaint/music/streaming_analyzer.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -71,6 +73,33 @@ void checkFolder(const std::string& path) {
     if (!std::filesystem::is_directory(dir, ec)) throw InputError(path, "", "the folder " + dir.string() + " does not exist");
 }
 
+// The file through the streaming analyser in 4096-sample blocks, as live
+// input would arrive: the decided segments, the last window's key and tempo.
+music::Analysis analyseStreaming(const AnalyzeOptions& o, const music::AnalysisOptions& options) {
+    music::AudioFileReader reader(o.path);
+    music::StreamingConfig config;
+    config.analysis = options;
+    if (o.lagSeconds) config.lagSeconds = *o.lagSeconds;
+    music::StreamingAnalyzer analyzer(config);
+    ProgressBar bar("streaming", 1.0, !o.quiet);
+    music::streamFile(reader, analyzer, 4096, [&](double f) { bar.update(f); });
+    bar.finish();
+    music::Analysis a;
+    // The decided pieces, a chord that went on over several updates as one segment.
+    for (const auto& s : analyzer.decided()) {
+        if (!a.segments.empty() && a.segments.back().chord == s.chord && a.segments.back().function == s.function) {
+            a.segments.back().end = s.end;
+        } else {
+            a.segments.push_back(s);
+        }
+    }
+    a.duration = analyzer.state().time;
+    if (a.duration <= 0.0) throw InputError(o.path, "", "holds no audio samples");
+    a.globalKey = analyzer.state().key;
+    a.tempoBpm = analyzer.state().tempoBpm;
+    return a;
+}
+
 }  // namespace
 
 int runAnalyze(const AnalyzeOptions& o) {
@@ -87,7 +116,10 @@ int runAnalyze(const AnalyzeOptions& o) {
 
     const auto start = std::chrono::steady_clock::now();
     music::Analysis analysis;
-    if (looksLikeMidi(o.path)) {
+    if (o.stream) {
+        if (looksLikeMidi(o.path)) throw InputError(o.path, "", "--stream reads audio; a MIDI file has its notes already");
+        analysis = analyseStreaming(o, options);
+    } else if (looksLikeMidi(o.path)) {
         analysis = music::analyseMidi(music::readMidiFile(o.path), options);
     } else {
         ProgressBar bar("analysing", 1.0, !o.quiet);

@@ -67,6 +67,9 @@ Options:
   --json FILE      everything: key, tempo_bpm, tempo_curve, beats, local_keys,
                    segments [{start, end, chord, key, function, confidence}]
   --online         decode chords causally (as for live music)
+  --stream         audio through the streaming analyser, block by block, as
+                   live input arrives (16 s windows, decided 0.5 s behind);
+                   its key and tempo are the last window's
   --lag SECONDS    the online decoder's delay (default 0.5)
   --quiet          no progress bar
 Without --lab or --json the segments are printed.
@@ -315,6 +318,8 @@ int analyzeCommand(const std::vector<std::string>& args) {
             o.json = take();
         } else if (arg == "--online") {
             o.online = true;
+        } else if (arg == "--stream") {
+            o.stream = true;
         } else if (arg == "--lag") {
             const double lag = parseDouble(arg, take());
             if (lag < 0.0 || lag > 10.0) usageError("--lag: must be between 0 and 10 seconds");

@@ -35,6 +35,7 @@ struct AnalyzeOptions {
     std::optional<std::string> lab;
     std::optional<std::string> json;
     bool online = false;
+    bool stream = false;                  // the streaming analyser, block by block, as for live input
     std::optional<double> lagSeconds;
     bool quiet = false;
 };

@@ -305,6 +305,20 @@ TEST(CliRender, BadInputIsOneLineAndExitTwoWithNothingWritten) {
     }
 }
 
+TEST(CliRender, AnalyzeStreamsAudioBlockByBlock) {
+    const auto dir = swarmpaint::testing::scratchDir("cli-stream");
+    writeProgression(dir / "prog.mid", 12.0);
+    ASSERT_EQ(run("synth prog.mid --out prog.wav --quiet", dir).code, 0);
+    const Result r = run("analyze prog.wav --stream --lab s.lab --quiet", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string lab = slurp(dir / "s.lab");
+    EXPECT_NE(lab.find("C:maj"), std::string::npos) << lab;
+    EXPECT_NE(lab.find("G:7"), std::string::npos) << lab;
+    const Result midi = run("analyze prog.mid --stream --quiet", dir);
+    EXPECT_EQ(midi.code, 2);
+    EXPECT_NE(midi.err.find("--stream reads audio"), std::string::npos) << midi.err;
+}
+
 TEST(CliRender, HelpNamesEveryOption) {
     const auto dir = swarmpaint::testing::scratchDir("cli-render-help");
     const Result r = run("help render", dir);

@@ -1,0 +1,76 @@
+#pragma once
+// The analyser for music that arrives as it plays (the live input of a later
+// issue, or a file streamed block by block): an AudioSink that keeps the last
+// `windowSeconds` of samples and, every `updateSeconds` of new audio,
+// analyses that window causally (the online chord decoder, the window's key
+// and tempo). Segments that end at least `lagSeconds` before the newest
+// sample are decided: they never change afterwards and come out in time order.
+// The same models as the offline analyser (analyseAudio) run on each window.
+//
+// Updates fall on whole multiples of updateSeconds of samples, whatever the
+// block sizes, so a stream gives the same segments however it is cut.
+// Cost: one window analysis per update (at ~240x real time, a 16 s window
+// each second takes about 7 % of a core). process() allocates while the
+// window fills, then reuses its buffers; it is not meant for the sound
+// card's callback (feed it from an analysis thread through a ring buffer).
+
+#include "swarmpaint/music/analyzer.hpp"
+#include "swarmpaint/music/audio_stream.hpp"
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+namespace swarmpaint::music {
+
+struct StreamingConfig {
+    double windowSeconds = 16.0;   // s of audio each update analyses (context for key and tempo)
+    double updateSeconds = 1.0;    // s of new audio between updates
+    double lagSeconds = 0.5;       // s: how far behind the newest sample a segment must end to be decided
+    AnalysisOptions analysis;      // .online is forced on
+};
+
+// What the music is doing now, as far as the stream has been heard.
+struct LiveMusicState {
+    double time = 0.0;                         // s of audio received
+    std::optional<AnalysedSegment> chord;      // the last decided chord (none yet: nullopt)
+    Key key;                                   // the window's key
+    double tempoBpm = 0.0;                     // the window's tempo (0 until known)
+    int updates = 0;                           // window analyses so far
+};
+
+class StreamingAnalyzer : public AudioSink {
+public:
+    // Throws InputError for a config out of range (window <= 0, update <= 0
+    // or longer than the window, negative lag).
+    explicit StreamingAnalyzer(StreamingConfig config = {});
+
+    void process(const AudioBlock& block) override;
+    // Decides everything still open (the stream has ended).
+    void finish() override;
+
+    // Every decided segment so far, in time order, back to back from 0 s.
+    // A chord that lasts over several updates comes as consecutive pieces
+    // of the same chord (a consumer merges them; MusicPainter does).
+    const std::vector<AnalysedSegment>& decided() const { return m_decided; }
+    // The segments decided since the last call (for a consumer such as the
+    // mapping's MusicPainter::appendSegment).
+    std::vector<AnalysedSegment> takeNew();
+    const LiveMusicState& state() const { return m_state; }
+
+private:
+    void update(bool final);
+    void decide(const AnalysedSegment& segment);
+
+    StreamingConfig m_config;
+    std::vector<float> m_window;         // the last windowSeconds of samples
+    std::size_t m_windowStart = 0;       // absolute index of m_window[0]
+    std::size_t m_received = 0;          // samples so far
+    std::size_t m_nextUpdate = 0;        // absolute sample index of the next update
+    double m_decidedUntil = 0.0;         // s: the end of the last decided segment
+    std::vector<AnalysedSegment> m_decided;
+    std::size_t m_handedOut = 0;
+    LiveMusicState m_state;
+};
+
+}  // namespace swarmpaint::music

@@ -1,0 +1,88 @@
+#include "swarmpaint/music/streaming_analyzer.hpp"
+
+#include "swarmpaint/core/error.hpp"
+#include "swarmpaint/music/audio.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarmpaint::music {
+namespace {
+
+std::size_t samplesOf(double seconds) { return static_cast<std::size_t>(std::llround(seconds * kAnalysisRate)); }
+
+}  // namespace
+
+StreamingAnalyzer::StreamingAnalyzer(StreamingConfig config) : m_config(std::move(config)) {
+    const auto& c = m_config;
+    if (!(c.windowSeconds > 0.0) || !(c.updateSeconds > 0.0) || c.updateSeconds > c.windowSeconds || !(c.lagSeconds >= 0.0)) {
+        throw InputError("", "streaming analyser", "needs window > 0, 0 < update <= window and lag >= 0 (seconds)");
+    }
+    m_config.analysis.online = true;
+    m_config.analysis.lagSeconds = std::min(m_config.analysis.lagSeconds, c.lagSeconds);
+    m_window.reserve(samplesOf(c.windowSeconds) + samplesOf(c.updateSeconds));
+    m_nextUpdate = samplesOf(c.updateSeconds);
+}
+
+void StreamingAnalyzer::process(const AudioBlock& block) {
+    std::span<const float> rest = block.samples;
+    const std::size_t windowSamples = samplesOf(m_config.windowSeconds);
+    while (!rest.empty()) {
+        // Up to the next update, so updates do not depend on block sizes.
+        const std::size_t take = std::min(rest.size(), m_nextUpdate - m_received);
+        m_window.insert(m_window.end(), rest.begin(), rest.begin() + static_cast<std::ptrdiff_t>(take));
+        m_received += take;
+        rest = rest.subspan(take);
+        if (m_window.size() > windowSamples) {
+            const std::size_t drop = m_window.size() - windowSamples;
+            m_window.erase(m_window.begin(), m_window.begin() + static_cast<std::ptrdiff_t>(drop));
+            m_windowStart += drop;
+        }
+        if (m_received == m_nextUpdate) {
+            update(false);
+            m_nextUpdate += samplesOf(m_config.updateSeconds);
+        }
+    }
+    m_state.time = static_cast<double>(m_received) / kAnalysisRate;
+}
+
+void StreamingAnalyzer::finish() {
+    if (m_received > 0) update(true);
+}
+
+void StreamingAnalyzer::decide(const AnalysedSegment& segment) {
+    AnalysedSegment s = segment;
+    s.start = std::max(s.start, m_decidedUntil);
+    if (s.end <= s.start + 1e-9) return;
+    m_decided.push_back(s);
+    m_decidedUntil = s.end;
+    m_state.chord = s;
+}
+
+void StreamingAnalyzer::update(bool final) {
+    if (m_window.empty()) return;
+    const double offset = static_cast<double>(m_windowStart) / kAnalysisRate;
+    const double now = static_cast<double>(m_received) / kAnalysisRate;
+    const Analysis a = analyseAudio(m_window, m_config.analysis);
+    ++m_state.updates;
+    m_state.key = a.globalKey;
+    if (a.tempoBpm > 0.0) m_state.tempoBpm = a.tempoBpm;
+    const double horizon = final ? now : now - m_config.lagSeconds;
+    for (const auto& seg : a.segments) {
+        AnalysedSegment s = seg;
+        s.start += offset;
+        s.end = std::min(s.end + offset, horizon);
+        // The window's first moments lack context (and their beginning
+        // was decided by an earlier window): only what is new counts.
+        if (s.end <= m_decidedUntil + 1e-9) continue;
+        decide(s);
+    }
+}
+
+std::vector<AnalysedSegment> StreamingAnalyzer::takeNew() {
+    std::vector<AnalysedSegment> out(m_decided.begin() + static_cast<std::ptrdiff_t>(m_handedOut), m_decided.end());
+    m_handedOut = m_decided.size();
+    return out;
+}
+
+}  // namespace swarmpaint::music

@@ -1,0 +1,94 @@
+// The streaming analyser: blocks in, decided chord segments out, the same
+// however the stream is cut, never more than lag + update behind, and the
+// chords of a synthesised progression.
+#include "swarmpaint/music/streaming_analyzer.hpp"
+
+#include "swarmpaint/core/error.hpp"
+#include "swarmpaint/music/synth.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace swarmpaint::music {
+namespace {
+
+// C F G C, two seconds each, three times (24 s), block chords over a bass.
+std::vector<float> progression() {
+    MidiFile m;
+    const std::vector<std::vector<int>> chords = {{48, 60, 64, 67}, {41, 60, 65, 69}, {43, 59, 62, 67}, {48, 60, 64, 67}};
+    for (int k = 0; k < 12; ++k) {
+        for (int p : chords[static_cast<std::size_t>(k) % 4]) m.notes.push_back({2.0 * k, 2.0 * k + 1.9, p, 90, 0, 0});
+    }
+    m.duration = 24.0;
+    return synthesize(m);
+}
+
+std::vector<AnalysedSegment> stream(const std::vector<float>& audio, std::size_t blockSize, StreamingAnalyzer& a) {
+    for (std::size_t i = 0; i < audio.size(); i += blockSize) {
+        const std::size_t n = std::min(blockSize, audio.size() - i);
+        a.process({std::span<const float>(audio.data() + i, n), static_cast<double>(i) / kAnalysisRate});
+        // Never further behind than lag + one update.
+        const double now = static_cast<double>(i + n) / kAnalysisRate;
+        const double decided = a.decided().empty() ? 0.0 : a.decided().back().end;
+        EXPECT_GE(decided, now - 0.5 - 1.0 - 1e-6) << now;
+    }
+    a.finish();
+    return a.decided();
+}
+
+TEST(StreamingAnalyzer, SameSegmentsWhateverTheBlocksAndTheRightChords) {
+    const auto audio = progression();
+    StreamingAnalyzer small, large;
+    const auto a = stream(audio, 512, small);
+    const auto b = stream(audio, 44100, large);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        EXPECT_EQ(a[i].start, b[i].start);
+        EXPECT_EQ(a[i].end, b[i].end);
+        EXPECT_EQ(a[i].chord, b[i].chord);
+    }
+    // Back to back from 0 to the end, in order.
+    ASSERT_FALSE(a.empty());
+    EXPECT_DOUBLE_EQ(a.front().start, 0.0);
+    for (std::size_t i = 1; i < a.size(); ++i) EXPECT_DOUBLE_EQ(a[i].start, a[i - 1].end);
+    EXPECT_NEAR(a.back().end, static_cast<double>(audio.size()) / kAnalysisRate, 1e-6);
+    // The chord at the middle of each two-second chord (after the first
+    // window has some context): root right for most of them.
+    const int roots[] = {0, 5, 7, 0};
+    int right = 0, asked = 0;
+    for (int k = 1; k < 12; ++k) {
+        const double t = 2.0 * k + 1.0;
+        for (const auto& s : a) {
+            if (s.start <= t && t < s.end) {
+                ++asked;
+                right += s.chord.root == roots[k % 4];
+            }
+        }
+    }
+    EXPECT_EQ(asked, 11);
+    EXPECT_GE(right, 9) << right << " of " << asked;
+    EXPECT_EQ(small.state().key.tonic, 0);   // C major
+    EXPECT_FALSE(small.state().key.minor);
+    EXPECT_GT(small.state().updates, 20);
+    // takeNew hands each segment out once.
+    EXPECT_EQ(small.takeNew().size(), a.size());
+    EXPECT_TRUE(small.takeNew().empty());
+}
+
+TEST(StreamingAnalyzer, SilenceIsNoChordAndBadConfigsAreRefused) {
+    StreamingAnalyzer a;
+    const std::vector<float> silence(static_cast<std::size_t>(3 * kAnalysisRate), 0.0f);
+    a.process({silence, 0.0});
+    a.finish();
+    for (const auto& s : a.decided()) EXPECT_TRUE(s.chord.isNoChord());
+    StreamingConfig c;
+    c.updateSeconds = 0.0;
+    EXPECT_THROW(StreamingAnalyzer{c}, InputError);
+    c = {};
+    c.updateSeconds = 20.0;   // longer than the window
+    EXPECT_THROW(StreamingAnalyzer{c}, InputError);
+}
+
+}  // namespace
+}  // namespace swarmpaint::music
