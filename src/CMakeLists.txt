@@ -93,7 +93,7 @@ pkg_check_modules(RTAUDIO REQUIRED IMPORTED_TARGET rtaudio)
 find_package(Threads REQUIRED)
 swarmpaint_add_module(app
     SOURCES app/cli.cpp app/commands.cpp app/analyze_command.cpp app/progress.cpp
-            app/music_run.cpp app/render_command.cpp app/frames.cpp app/audio_player.cpp app/music_loader.cpp app/kiosk.cpp
+            app/music_run.cpp app/render_command.cpp app/frames.cpp app/audio_player.cpp app/music_loader.cpp app/kiosk.cpp app/live_analysis.cpp
             app/gui_session.cpp app/gui_app.cpp app/headless_ui.cpp app/gui_settings.cpp app/gui_commands.cpp
             app/panel_canvas.cpp app/panel_scenario.cpp app/panel_painting.cpp app/panel_swarm.cpp app/panel_overlays.cpp
             app/panel_music.cpp app/panel_status.cpp

@@ -1,4 +1,6 @@
 #include "swarmpaint/app/audio_player.hpp"
+
+#include "swarmpaint/app/live_analysis.hpp"
 #include "swarmpaint/core/quiet_stderr.hpp"
 
 #include <RtAudio.h>
@@ -67,6 +69,9 @@ int AudioPlayer::fill(float* out, unsigned frames, unsigned channels) {
     for (unsigned i = 0; i < frames; ++i) {
         const float v = (on && k < m_samples.size()) ? gain * m_samples[k++] : 0.0f;
         for (unsigned c = 0; c < channels; ++c) out[i * channels + c] = v;
+    }
+    if (on && k > start) {
+        if (LiveAnalysis* tap = m_tap.load(std::memory_order_acquire)) tap->feed(std::span<const float>(m_samples.data() + start, k - start));
     }
     // A seek between the load and this store wins: only advance from where we read.
     std::size_t expected = start;

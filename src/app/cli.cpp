@@ -156,6 +156,8 @@ Options:
   --save-to FOLDER    kiosk: where the paintings go (default: $XDG_DATA_HOME/swarmpaint/kiosk,
                       else ~/.local/share/swarmpaint/kiosk)
   --windowed          kiosk in a window instead of the whole screen
+  --live              analyse each piece as it plays, as live input would be (sound card
+                      -> ring -> analysis thread), instead of reading it ahead; no seeking
 )";
 
 const char* const kScreenshotUsage = R"(Usage: swarmpaint screenshot [SCENARIO.json | MUSIC] --out ui.png [options]
@@ -552,6 +554,8 @@ int guiCommand(const std::vector<std::string>& args) {
             o.saveTo = w.value();
         } else if (arg == "--windowed") {
             o.windowed = true;
+        } else if (arg == "--live") {
+            o.live = true;
         } else if (arg == "--bench-frames") {
             o.benchFrames = static_cast<int>(parseInteger(arg, w.value(), 1, 1000000));
         } else {

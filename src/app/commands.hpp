@@ -124,6 +124,7 @@ struct GuiOptions {
     std::optional<std::string> playlist;       // kiosk: a folder of music (default: the bundled pieces)
     std::optional<std::string> saveTo;         // kiosk: where paintings go (default: defaultKioskDir())
     bool windowed = false;                     // kiosk: a window instead of the whole screen
+    bool live = false;                         // analyse pieces as they play (not read ahead)
 };
 
 struct ScreenshotOptions {

@@ -33,7 +33,7 @@ bool GuiApp::applyMusicCommand(const Command& c) {
     case Kind::OpenAudio:
         if (c.text.empty()) {
             m_state.message = "open: type a music file name first";
-        } else if (!m_loader.start(c.text)) {
+        } else if (!m_loader.start(c.text, {.analyse = !m_live})) {
             m_state.message = "still loading " + m_loader.path();
         } else {
             m_state.message = "loading " + c.text;
@@ -43,10 +43,16 @@ bool GuiApp::applyMusicCommand(const Command& c) {
         if (m_player) m_player->playing() ? m_player->pause() : m_player->play();
         return true;
     case Kind::SeekMusic:
-        if (m_player) m_player->seek(c.value);
+        if (m_liveAnalysis) {
+            m_state.message = "seeking is off while the music is analysed live";
+        } else if (m_player) {
+            m_player->seek(c.value);
+        }
         return true;
     case Kind::RestartMusic:
-        if (m_player) {
+        if (m_liveAnalysis) {
+            m_state.message = "restart is off while the music is analysed live (open the piece again)";
+        } else if (m_player) {
             m_player->seek(0.0);
             m_player->play();
         }
@@ -63,10 +69,25 @@ bool GuiApp::applyMusicCommand(const Command& c) {
 std::string GuiApp::installMusic(LoadedMusic music) {
     mapping::MusicPainter painter(mapping::MappingSettings{}, mapping::loadPalette(sim::assetPath("palettes/plutchik.json").string()),
                                   m_session.scenario().canvas);
+    if (m_live) {
+        // Heard, not read ahead: the painter starts empty and the live analysis fills it.
+        music::Analysis heard;
+        heard.duration = music.analysis.duration;
+        music.analysis = heard;
+    }
     painter.setMusic(music.analysis);
     if (!m_player) m_player = std::make_unique<AudioPlayer>(m_soundDevice);
     m_player->setVolume(m_state.music.volume);
+    // The callback must not hand samples to an analysis that is going away:
+    // untap, reload (load() stops the stream), then tap the new one.
+    m_player->setTap(nullptr);
     m_player->load(std::move(music.audio), music::kAnalysisRate);
+    m_liveAnalysis.reset();
+    m_liveFed = 0;
+    if (m_live) {
+        m_liveAnalysis = std::make_unique<LiveAnalysis>();
+        if (m_player->output() == AudioPlayer::Output::Device) m_player->setTap(m_liveAnalysis.get());
+    }
     music.audio.clear();
     const std::string path = music.path;
     m_music = std::move(music);
@@ -87,7 +108,7 @@ std::string GuiApp::installMusic(LoadedMusic music) {
         m.timeline.push_back(std::move(t));
     }
     m.title = m_music->title;
-    m.key = music::toString(m_music->analysis.globalKey);
+    m.key = m_live ? "(listening)" : music::toString(m_music->analysis.globalKey);
     rememberRecent(m_state.scenario.recent, path);
     if (!m_soundDevice) return "playing " + path + " (silent, off-screen)";
     return "playing " + path + (m_player->output() == AudioPlayer::Output::Silent ? " (" + m_player->notice() + ")" : "");
@@ -193,6 +214,35 @@ void GuiApp::drawKioskCaption(const ImVec2& display) {
     ImGui::End();
 }
 
+void GuiApp::liveFrame() {
+    if (!m_liveAnalysis || !m_player || !m_music) return;
+    // No sound card, no callback: feed what the silent clock has played.
+    if (m_player->output() == AudioPlayer::Output::Silent) {
+        const auto samples = m_player->samples();
+        const auto upTo = std::min(samples.size(), static_cast<std::size_t>(m_player->position() * music::kAnalysisRate));
+        if (upTo > m_liveFed) {
+            m_liveAnalysis->feed(samples.subspan(m_liveFed, upTo - m_liveFed));
+            m_liveFed = upTo;
+        }
+    }
+    std::vector<music::AnalysedSegment> fresh;
+    music::LiveMusicState live;
+    m_liveAnalysis->poll(fresh, live);
+    mapping::MusicPainter* painter = m_session.painter();
+    if (!painter) return;
+    for (const auto& seg : fresh) {
+        painter->appendSegment(seg);
+        MusicUiState::Segment t;
+        t.start = seg.start;
+        t.end = seg.end;
+        t.chord = music::toHarte(seg.chord);
+        const auto emotions = mapping::emotionsOf(seg.function);
+        if (!emotions.empty()) t.colour = painter->palette().cmy(emotions.front());
+        m_state.music.timeline.push_back(std::move(t));
+    }
+    if (live.tempoBpm > 0.0) painter->setTempo(live.time, live.tempoBpm);
+}
+
 void GuiApp::syncMusic() {
     MusicUiState& m = m_state.music;
     m.loading = m_loader.busy();
@@ -274,6 +324,7 @@ void GuiApp::updateTextures() {
 void GuiApp::frame(double wallSeconds, const FrameStats& stats) {
     pollMusicLoad();
     kioskFrame(wallSeconds);
+    liveFrame();
     if (m_player && m_music) {
         // With music open, its clock drives the painting: paused music holds
         // the robots, a seek moves the painter (GuiSession::advanceMusic).

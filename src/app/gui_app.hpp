@@ -13,6 +13,7 @@
 #include "swarmpaint/render/canvas_texture.hpp"
 
 #include "swarmpaint/app/kiosk.hpp"
+#include "swarmpaint/app/live_analysis.hpp"
 #include "swarmpaint/app/music_loader.hpp"
 
 #include <memory>
@@ -41,6 +42,10 @@ public:
     // the save folder; throws InputError when it cannot.
     void setKiosk(KioskOptions options);
     bool kiosk() const { return m_kiosk.has_value(); }
+    // Live analysis (`gui --live`): pieces opened from now on are analysed as
+    // they play (LiveAnalysis), not read ahead; seeking is then off.
+    void setLive(bool on) { m_live = on; }
+    bool live() const { return m_live; }
     int kioskPaintings() const { return m_kioskPaintings; }
 
     GuiSession& session() { return m_session; }
@@ -73,6 +78,11 @@ private:
     WidgetRects m_widgets;
     std::vector<Command> m_commands;
     bool m_soundDevice = false;
+    // Declared before the player so it outlives the player's callback.
+    std::unique_ptr<LiveAnalysis> m_liveAnalysis;
+    bool m_live = false;
+    std::size_t m_liveFed = 0;               // samples fed so far when there is no sound card
+    void liveFrame();
     MusicLoader m_loader;                    // reads and analyses on a worker thread
     std::unique_ptr<AudioPlayer> m_player;   // made with the first piece
     std::optional<LoadedMusic> m_music;      // the piece playing (its analysis; the audio is in the player)

@@ -141,7 +141,8 @@ int runGui(const GuiOptions& o) {
     ImGuiIO& io = ImGui::GetIO();
     // The layout goes to the config folder, never imgui.ini in the working directory.
     std::string iniPath;
-    if (paths) {
+    // A kiosk's full-screen canvas is not the artist's layout: it is not saved.
+    if (paths && !kiosk) {
         std::error_code ec;
         std::filesystem::create_directories(paths->layout.parent_path(), ec);
         iniPath = paths->layout.string();
@@ -166,6 +167,7 @@ int runGui(const GuiOptions& o) {
             const auto demo = sim::assetDir() / "music" / "bach-prelude-c-major-bwv846.mid";
             if (std::filesystem::exists(demo, ec)) music = demo.string();
         }
+        app.setLive(o.live);
         if (kiosk) {
             app.setKiosk(std::move(*kiosk));
         } else if (music) {

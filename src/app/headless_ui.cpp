@@ -91,6 +91,7 @@ void HeadlessUi::seekMusic(double seconds) {
 
 void HeadlessUi::setKiosk(KioskOptions options) { m_impl->app->setKiosk(std::move(options)); }
 int HeadlessUi::kioskPaintings() const { return m_impl->app->kioskPaintings(); }
+void HeadlessUi::setLive(bool on) { m_impl->app->setLive(on); }
 
 canvas::Image8 HeadlessUi::screenshot() const {
     if (!m_impl->gl) throw std::logic_error("HeadlessUi::screenshot needs gpu = true");

@@ -40,15 +40,16 @@ LoadedMusic loadMusic(const std::string& path, const MusicLoadOptions& options,
         if (midi.notes.empty()) throw InputError(path, "", "the MIDI file has no notes");
         if (options.viaAudio) {
             m.audio = music::synthesize(midi, {}, report("synthesising"));
-            m.analysis = music::analyseAudio(m.audio, ao, report("analysing"));
+            if (options.analyse) m.analysis = music::analyseAudio(m.audio, ao, report("analysing"));
         } else {
             m.fromMidi = true;
             m.analysis = music::analyseMidi(midi, ao);
         }
     } else {
         m.audio = music::readAudioFile(path, report("reading"));
-        m.analysis = music::analyseAudio(m.audio, ao, report("analysing"));
+        if (options.analyse) m.analysis = music::analyseAudio(m.audio, ao, report("analysing"));
     }
+    if (!options.analyse) m.analysis.duration = static_cast<double>(m.audio.size()) / music::kAnalysisRate;
     if (!options.keepAudio) {
         m.audio.clear();
         m.audio.shrink_to_fit();

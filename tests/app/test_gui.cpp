@@ -513,4 +513,37 @@ TEST(GuiKiosk, PlaysThePlaylistSavesEachPaintingAndSkipsBrokenPieces) {
     EXPECT_THROW(app::musicFilesIn(dir / "none"), InputError);   // a folder without music
 }
 
+// Live analysis (gui --live): the piece is heard, not read ahead. Samples go
+// through the ring to the analysis thread; decided chords reach the painter,
+// the panels and the timeline while it plays.
+TEST(GuiLive, ChordsArriveWhileThePiecePlays) {
+    const auto dir = swarmpaint::testing::scratchDir("gui-live");
+    music::MidiFile m;
+    const std::vector<std::vector<int>> chords = {{48, 60, 64, 67}, {43, 59, 62, 67}};
+    for (int k = 0; k < 4; ++k) {
+        for (int p : chords[static_cast<std::size_t>(k) % 2]) m.notes.push_back({1.0 * k, 1.0 * k + 0.95, p, 90, 0, 0});
+    }
+    m.duration = 4.0;
+    music::writeMidiFile((dir / "live.mid").string(), m);
+
+    app::HeadlessUi ui(shortScenario(), kWidth, kHeight, false);
+    ui.setLive(true);
+    ui.state().scenario.dropped = {(dir / "live.mid").string()};
+    const auto start = std::chrono::steady_clock::now();
+    // The silent player keeps wall-clock time: frames for the piece's 4 s and a little more.
+    while (std::chrono::steady_clock::now() - start < std::chrono::seconds(30)) {
+        ui.frame(1.0 / 60.0);
+        if (ui.state().music.loaded && ui.state().music.positionSeconds >= 3.9 && ui.state().music.timeline.size() >= 2) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_TRUE(ui.state().music.loaded) << ui.state().message;
+    EXPECT_GE(ui.state().music.timeline.size(), 2u);           // decided while playing
+    const auto* painter = ui.session().painter();
+    ASSERT_NE(painter, nullptr);
+    EXPECT_FALSE(painter->events().empty());
+    EXPECT_TRUE(ui.state().music.available);
+    EXPECT_NE(ui.state().music.chord, "N");
+    EXPECT_GT(ui.session().musicTime(), 1.0);   // the painting went on meanwhile
+}
+
 }  // namespace

@@ -12,10 +12,13 @@
 #include <atomic>
 #include <chrono>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
 namespace swarmpaint::app {
+
+class LiveAnalysis;
 
 class AudioPlayer {
 public:
@@ -45,6 +48,12 @@ public:
     // Output gain, 0..1 (applied in the callback).
     void setVolume(double gain);
 
+    // Live analysis: the sound card's callback also hands what it plays to
+    // `tap` (null: nobody). Without a sound card there is no callback: the
+    // caller feeds the tap itself from samples() as position() advances.
+    void setTap(LiveAnalysis* tap) { m_tap.store(tap); }
+    std::span<const float> samples() const { return m_samples; }
+
     // For the RtAudio callback (public for it only).
     int fill(float* out, unsigned frames, unsigned channels);
 
@@ -59,6 +68,7 @@ private:
     std::atomic<std::size_t> m_frame{0};     // next sample to play
     std::atomic<bool> m_playing{false};
     std::atomic<float> m_volume{0.8f};
+    std::atomic<LiveAnalysis*> m_tap{nullptr};
     // Silent clock: position = m_silentBase + (now - m_silentStart) while playing.
     double m_silentBase = 0.0;
     std::chrono::steady_clock::time_point m_silentStart;

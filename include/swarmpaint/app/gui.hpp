@@ -176,6 +176,8 @@ public:
     // painting at music time 0.
     void setMusic(mapping::MusicPainter painter);
     const mapping::MusicPainter* painter() const { return m_painter ? &*m_painter : nullptr; }
+    // Live analysis appends segments and tempo to the painter as they are decided.
+    mapping::MusicPainter* painter() { return m_painter ? &*m_painter : nullptr; }
     // Steps up to `musicSeconds` of music (the player's position): a seek
     // back steps nothing and the painter replays from there; a jump forward
     // paints at most maxStepsPerAdvance() steps of it, ending at the new time.
@@ -289,6 +291,8 @@ public:
     // Runs the window as a gallery kiosk (kiosk.hpp); paintings saved so far.
     void setKiosk(KioskOptions options);
     int kioskPaintings() const;
+    // Pieces opened from now on are analysed as they play (gui --live).
+    void setLive(bool on);
     // The last frame as sRGB (gpu only; throws std::logic_error without).
     canvas::Image8 screenshot() const;
 

@@ -27,6 +27,8 @@ struct MusicLoadOptions {
     bool online = false;               // causal chord decoding
     bool viaAudio = false;             // MIDI: synthesise it and analyse the audio
     bool keepAudio = false;            // keep the samples (for playback)
+    bool analyse = true;               // false: only read (live analysis will hear it); the
+                                       // analysis then holds just the duration
 };
 
 // Reads an audio or MIDI file (MIDI recognised by its MThd header) and
