@@ -9,22 +9,9 @@
 
 namespace swarmpaint::app {
 
-std::optional<Vec2> densityMassCentre(const coverage::DensityField& field) {
-    Vec2 sum = Vec2::Zero();
-    double mass = 0.0;
-    for (const auto& density : field) {
-        for (const auto& g : density.terms) {
-            sum += g.weight * g.mean;
-            mass += g.weight;
-        }
-    }
-    if (!(mass > 0.0)) return std::nullopt;
-    return sum / mass;
-}
-
 coverage::DensityField centredAt(const coverage::DensityField& field, const Vec2& centre) {
     coverage::DensityField out = field;
-    const auto now = densityMassCentre(field);
+    const auto now = coverage::massCentre(field);
     if (!now) return out;
     const Vec2 shift = centre - *now;
     for (auto& density : out) {

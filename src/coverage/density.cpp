@@ -21,4 +21,17 @@ double PigmentDensity::operator()(const Vec2& q) const {
     return sum;
 }
 
+std::optional<Vec2> massCentre(const DensityField& field) {
+    Vec2 sum = Vec2::Zero();
+    double mass = 0.0;
+    for (const auto& density : field) {
+        for (const auto& g : density.terms) {
+            sum += g.weight * g.mean;
+            mass += g.weight;
+        }
+    }
+    if (!(mass > 0.0)) return std::nullopt;
+    return Vec2(sum / mass);
+}
+
 }  // namespace swarmpaint::coverage

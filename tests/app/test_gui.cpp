@@ -44,16 +44,16 @@ TEST(GuiPanels, CentringMovesTheMassCentreOnly) {
     coverage::DensityField f;
     f[0].terms.push_back({Vec2(2, 2), Vec2(1, 1), 1.0});
     f[2].terms.push_back({Vec2(6, 2), Vec2(2, 1), 3.0});
-    const auto c = app::densityMassCentre(f);
+    const auto c = coverage::massCentre(f);
     ASSERT_TRUE(c);
     EXPECT_NEAR(c->x(), 5.0, 1e-12);   // (1*2 + 3*6) / 4
     const auto moved = app::centredAt(f, Vec2(10, 10));
-    const auto c2 = app::densityMassCentre(moved);
+    const auto c2 = coverage::massCentre(moved);
     EXPECT_NEAR(c2->x(), 10.0, 1e-12);
     EXPECT_NEAR(c2->y(), 10.0, 1e-12);
     EXPECT_NEAR((moved[2].terms[0].mean - moved[0].terms[0].mean).x(), 4.0, 1e-12);   // shape kept
     EXPECT_EQ(moved[2].terms[0].sigma, f[2].terms[0].sigma);
-    EXPECT_FALSE(app::densityMassCentre(coverage::DensityField{}));
+    EXPECT_FALSE(coverage::massCentre(coverage::DensityField{}));
 }
 
 TEST(GuiSession, AccumulatorStepsAtTheFixedRate) {
@@ -159,7 +159,7 @@ TEST(GuiInteraction, ClickAndDragOnTheCanvasMoveTheDensities) {
     EXPECT_NEAR(ui.session().heldCentre()->x(), target.x(), 0.05);
     EXPECT_NEAR(ui.session().heldCentre()->y(), target.y(), 0.05);
     ui.frame(0.01, at(canvasPoint(ui, target, area), true));   // this step uses the held centre
-    auto c = app::densityMassCentre(ui.session().sim().densities());
+    auto c = coverage::massCentre(ui.session().sim().densities());
     ASSERT_TRUE(c);
     EXPECT_NEAR(c->x(), target.x(), 0.05);
     EXPECT_NEAR(c->y(), target.y(), 0.05);
@@ -167,15 +167,15 @@ TEST(GuiInteraction, ClickAndDragOnTheCanvasMoveTheDensities) {
     const Vec2 dragged(15.0, 6.0);
     ui.frame(0.0, at(canvasPoint(ui, dragged, area), true));   // drag
     ui.frame(0.01, at(canvasPoint(ui, dragged, area), true));
-    c = app::densityMassCentre(ui.session().sim().densities());
+    c = coverage::massCentre(ui.session().sim().densities());
     EXPECT_NEAR(c->x(), dragged.x(), 0.05);
     EXPECT_NEAR(c->y(), dragged.y(), 0.05);
 
     ui.frame(0.0, at(canvasPoint(ui, dragged, area), false));  // release: held until released
     EXPECT_FALSE(ui.session().heldCentre());
     ui.frame(0.01);
-    c = app::densityMassCentre(ui.session().sim().densities());
-    const auto own = app::densityMassCentre(ui.session().scenario().densitiesAt(ui.session().sim().time() - 0.01));
+    c = coverage::massCentre(ui.session().sim().densities());
+    const auto own = coverage::massCentre(ui.session().scenario().densitiesAt(ui.session().sim().time() - 0.01));
     EXPECT_NEAR(c->x(), own->x(), 1e-9);   // the scenario's own densities again
 }
 
@@ -381,7 +381,7 @@ TEST(GuiMusic, ThePieceDrivesDensitiesLAndThePanels) {
     ASSERT_NE(painter, nullptr);
     coverage::DensityField expected;
     painter->densities(expected);
-    const auto a = app::densityMassCentre(expected), b = app::densityMassCentre(ui.session().sim().densities());
+    const auto a = coverage::massCentre(expected), b = coverage::massCentre(ui.session().sim().densities());
     ASSERT_TRUE(a && b);
     EXPECT_NEAR(a->x(), b->x(), 1e-9);
     EXPECT_DOUBLE_EQ(ui.session().sim().scenario().L, painter->effectiveL(ui.session().userL()));

@@ -283,18 +283,6 @@ music::Analysis progression() {
     return a;
 }
 
-Vec2 massCentre(const coverage::DensityField& field) {
-    Vec2 sum = Vec2::Zero();
-    double mass = 0.0;
-    for (const auto& pigment : field) {
-        for (const auto& g : pigment.terms) {
-            sum += g.weight * g.mean;
-            mass += g.weight;
-        }
-    }
-    return mass > 0.0 ? Vec2(sum / mass) : Vec2(Vec2::Constant(std::nan("")));
-}
-
 TEST(MusicPainter, DropsNoChordAndFlickerAndGlidesBetweenPlaces) {
     MappingSettings settings;
     settings.orbitRadPerSecond = 0.0;
@@ -332,7 +320,8 @@ TEST(MusicPainter, DropsNoChordAndFlickerAndGlidesBetweenPlaces) {
     painter.densities(field);
     // Seventh: rage, grief, disgust -> all three pigments, centred on G.
     for (const auto& p : field) EXPECT_FALSE(p.empty());
-    EXPECT_LT((massCentre(field) - gPlace).norm(), 1.5);
+    ASSERT_TRUE(coverage::massCentre(field));
+    EXPECT_LT((*coverage::massCentre(field) - gPlace).norm(), 1.5);
 }
 
 TEST(MusicPainter, ColoursCrossFadeAndTheOrbitTurns) {

@@ -144,9 +144,6 @@ struct Command {
     std::vector<PigmentSet> equipment{};
 };
 
-// The mass centre of all pigments' Gaussians (weights K), metres; nothing
-// when the field has no mass.
-std::optional<Vec2> densityMassCentre(const coverage::DensityField& field);
 // The field moved rigidly so its mass centre sits at `centre`.
 coverage::DensityField centredAt(const coverage::DensityField& field, const Vec2& centre);
 

@@ -8,6 +8,7 @@
 #include "swarmpaint/core/types.hpp"
 
 #include <array>
+#include <optional>
 #include <vector>
 
 namespace swarmpaint::coverage {
@@ -31,5 +32,9 @@ struct PigmentDensity {
 
 // One density per pigment, in C, M, Y order.
 using DensityField = std::array<PigmentDensity, kPigmentCount>;
+
+// The mass centre of all pigments' Gaussians together (means weighted by K),
+// metres; nothing when the field has no mass.
+std::optional<Vec2> massCentre(const DensityField& field);
 
 }  // namespace swarmpaint::coverage
