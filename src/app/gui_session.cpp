@@ -1,4 +1,5 @@
 #include "swarmpaint/app/gui.hpp"
+#include "swarmpaint/app/music_run.hpp"
 
 #include "swarmpaint/canvas/image.hpp"
 #include "swarmpaint/core/error.hpp"
@@ -224,10 +225,7 @@ void GuiSession::stepOnce() {
     // touches paints what `swarmpaint simulate` paints.
     if (m_painter) {
         // The music: the painter's densities and tempo-scaled L at the music's time.
-        m_painter->update(musicTime());
-        m_painter->densities(m_field);
-        m_sim->setDensities(m_field);
-        m_sim->setL(m_painter->effectiveL(m_userL));
+        handMusicToSimulation(*m_painter, musicTime(), m_userL, *m_sim, m_field);
         ++m_musicSteps;
         // The painter lets go by itself at a chord change (HoldMode::UntilNextChord).
         if (!m_pressed && !m_painter->state().centreHeld) m_centre.reset();

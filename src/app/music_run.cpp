@@ -64,11 +64,16 @@ void MusicRun::setUserL(double metres) {
     if (metres > 0.0) m_userL = metres;
 }
 
+void handMusicToSimulation(mapping::MusicPainter& painter, double musicSeconds, double userL, sim::Simulation& sim,
+                           coverage::DensityField& scratch) {
+    painter.update(musicSeconds);
+    painter.densities(scratch);
+    sim.setDensities(scratch);
+    sim.setL(painter.effectiveL(userL));
+}
+
 void MusicRun::step() {
-    m_painter.update(m_sim.time());
-    m_painter.densities(m_field);
-    m_sim.setDensities(m_field);
-    m_sim.setL(m_painter.effectiveL(m_userL));
+    handMusicToSimulation(m_painter, m_sim.time(), m_userL, m_sim, m_field);
     m_sim.step();
 }
 

@@ -36,6 +36,13 @@ struct MusicLoadOptions {
 LoadedMusic loadMusic(const std::string& path, const MusicLoadOptions& options,
                       const std::function<void(double fraction, const char* stage)>& progress = {});
 
+// What a step of a music painting hands the simulation before it steps: the
+// painter moved to `musicSeconds`, its densities (through `scratch`, reused)
+// and L for the tempo, scaled from the user's L. MusicRun and the window
+// both step this way, so they paint alike.
+void handMusicToSimulation(mapping::MusicPainter& painter, double musicSeconds, double userL, sim::Simulation& sim,
+                           coverage::DensityField& scratch);
+
 class MusicRun {
 public:
     MusicRun(const sim::Scenario& scenario, const mapping::MusicPainter& painter);
