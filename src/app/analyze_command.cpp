@@ -67,11 +67,6 @@ void writeTextAtomically(const std::string& path, const std::string& text) {
     }
 }
 
-void checkFolder(const std::string& path) {
-    const auto dir = std::filesystem::absolute(path).parent_path();
-    std::error_code ec;
-    if (!std::filesystem::is_directory(dir, ec)) throw InputError(path, "", "the folder " + dir.string() + " does not exist");
-}
 
 // The file through the streaming analyser in 4096-sample blocks, as live
 // input would arrive: the decided segments, the last window's key and tempo.
@@ -103,8 +98,8 @@ music::Analysis analyseStreaming(const AnalyzeOptions& o, const music::AnalysisO
 }  // namespace
 
 int runAnalyze(const AnalyzeOptions& o) {
-    if (o.lab) checkFolder(*o.lab);
-    if (o.json) checkFolder(*o.json);
+    if (o.lab) requireFolderOf(*o.lab);
+    if (o.json) requireFolderOf(*o.json);
     {
         std::error_code ec;
         if (std::filesystem::is_directory(o.path, ec)) throw InputError(o.path, "", "is a directory, not a file");

@@ -29,13 +29,7 @@ int runSimulate(const SimulateOptions& o) {
 
     const std::string out = o.out ? *o.out : scenario.name + ".png";
     // Fail on an unwritable output before spending minutes painting.
-    {
-        const auto dir = std::filesystem::absolute(out).parent_path();
-        std::error_code ec;
-        if (!std::filesystem::is_directory(dir, ec)) {
-            throw InputError(out, "", "the folder " + dir.string() + " does not exist");
-        }
-    }
+    requireFolderOf(out);
 
     sim::Simulation simulation(scenario);
     std::unique_ptr<sim::TraceWriter> trace;
@@ -60,6 +54,12 @@ int runSimulate(const SimulateOptions& o) {
                 simulation.time(), wall, wall > 0.0 ? simulation.time() / wall : 0.0);
     if (o.trace) std::printf("wrote %s\n", std::filesystem::absolute(*o.trace).c_str());
     return 0;
+}
+
+void requireFolderOf(const std::string& path) {
+    const auto dir = std::filesystem::absolute(path).parent_path();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) throw InputError(path, "", "the folder " + dir.string() + " does not exist");
 }
 
 int runListSetups() {

@@ -45,6 +45,10 @@ int runAnalyze(const AnalyzeOptions& options);
 // True when the file starts with a MIDI header (MThd).
 bool looksLikeMidi(const std::string& path);
 
+// Fails (InputError naming `path`) when the folder `path` would be written
+// into does not exist: checked before a long job, never after it.
+void requireFolderOf(const std::string& path);
+
 }  // namespace swarmpaint::app
 
 namespace swarmpaint::app {

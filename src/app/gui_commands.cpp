@@ -251,11 +251,7 @@ int runGui(const GuiOptions& o) {
 
 int runScreenshot(const ScreenshotOptions& o) {
     sim::Scenario scenario = loadGuiScenario(o.scenarioPath, o.setup);
-    {
-        const auto dir = std::filesystem::absolute(o.out).parent_path();
-        std::error_code ec;
-        if (!std::filesystem::is_directory(dir, ec)) throw InputError(o.out, "", "the folder " + dir.string() + " does not exist");
-    }
+    requireFolderOf(o.out);
     HeadlessUi ui(std::move(scenario), o.width, o.height, true);
     if (o.music) ui.openMusic(*o.music);
     ui.session().runUntil(o.seconds);

@@ -27,14 +27,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-void requireFolderOf(const std::string& path) {
-    const auto dir = std::filesystem::absolute(path).parent_path();
-    std::error_code ec;
-    if (!std::filesystem::is_directory(dir, ec)) {
-        throw InputError(path, "", "the folder " + dir.string() + " does not exist");
-    }
-}
-
 LoadedMusic loadWithProgress(const MusicPaintOptions& o) {
     MusicLoadOptions lo;
     lo.online = o.online;
