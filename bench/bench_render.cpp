@@ -34,7 +34,7 @@ void BM_RenderStepSetup3(benchmark::State& state) {
     s.canvasWidthPx = 1024;
     sim::applySetup(s, sim::loadSetup(3));
     mapping::MusicPainter painter(mapping::MappingSettings{},
-                                  mapping::loadPalette(sim::assetPath("palettes/plutchik.json").string()), s.canvas);
+                                  app::bundledPalette(), s.canvas);
     painter.setMusic(analysis);
     auto run = std::make_unique<app::MusicRun>(s, painter);
     run->runUntil(2.0);   // past the first chord: every Gaussian present

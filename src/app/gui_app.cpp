@@ -13,6 +13,20 @@
 #include <filesystem>
 
 namespace swarmpaint::app {
+namespace {
+
+// A chord on the timeline, in the colour of its function's first emotion.
+MusicUiState::Segment timelineEntry(const music::AnalysedSegment& seg, const mapping::Palette& palette) {
+    MusicUiState::Segment t;
+    t.start = seg.start;
+    t.end = seg.end;
+    t.chord = music::toHarte(seg.chord);
+    const auto emotions = mapping::emotionsOf(seg.function);
+    if (!emotions.empty()) t.colour = palette.cmy(emotions.front());
+    return t;
+}
+
+}  // namespace
 
 GuiApp::GuiApp(sim::Scenario scenario, bool gpu, bool soundDevice)
     : m_session(std::move(scenario)), m_gpu(gpu), m_soundDevice(soundDevice) {
@@ -67,7 +81,7 @@ bool GuiApp::applyMusicCommand(const Command& c) {
 }
 
 std::string GuiApp::installMusic(LoadedMusic music) {
-    mapping::MusicPainter painter(mapping::MappingSettings{}, mapping::loadPalette(sim::assetPath("palettes/plutchik.json").string()),
+    mapping::MusicPainter painter(mapping::MappingSettings{}, bundledPalette(),
                                   m_session.scenario().canvas);
     if (m_live) {
         // Heard, not read ahead: the painter starts empty and the live analysis fills it.
@@ -99,13 +113,7 @@ std::string GuiApp::installMusic(LoadedMusic music) {
     m.timeline.clear();
     const auto& palette = m_session.painter()->palette();
     for (const auto& seg : m_music->analysis.segments) {
-        MusicUiState::Segment t;
-        t.start = seg.start;
-        t.end = seg.end;
-        t.chord = music::toHarte(seg.chord);
-        const auto emotions = mapping::emotionsOf(seg.function);
-        if (!emotions.empty()) t.colour = palette.cmy(emotions.front());
-        m.timeline.push_back(std::move(t));
+        m.timeline.push_back(timelineEntry(seg, palette));
     }
     m.title = m_music->title;
     m.key = m_live ? "(listening)" : music::toString(m_music->analysis.globalKey);
@@ -232,13 +240,7 @@ void GuiApp::liveFrame() {
     if (!painter) return;
     for (const auto& seg : fresh) {
         painter->appendSegment(seg);
-        MusicUiState::Segment t;
-        t.start = seg.start;
-        t.end = seg.end;
-        t.chord = music::toHarte(seg.chord);
-        const auto emotions = mapping::emotionsOf(seg.function);
-        if (!emotions.empty()) t.colour = painter->palette().cmy(emotions.front());
-        m_state.music.timeline.push_back(std::move(t));
+        m_state.music.timeline.push_back(timelineEntry(seg, painter->palette()));
     }
     if (live.tempoBpm > 0.0) painter->setTempo(live.time, live.tempoBpm);
 }

@@ -6,6 +6,7 @@
 #include "swarmpaint/music/audio.hpp"
 #include "swarmpaint/music/midi_file.hpp"
 #include "swarmpaint/music/synth.hpp"
+#include "swarmpaint/sim/assets.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -63,6 +64,8 @@ MusicRun::MusicRun(const sim::Scenario& scenario, const mapping::MusicPainter& p
 void MusicRun::setUserL(double metres) {
     if (metres > 0.0) m_userL = metres;
 }
+
+mapping::Palette bundledPalette() { return mapping::loadPalette(sim::assetPath("palettes/plutchik.json").string()); }
 
 void handMusicToSimulation(mapping::MusicPainter& painter, double musicSeconds, double userL, sim::Simulation& sim,
                            coverage::DensityField& scratch) {

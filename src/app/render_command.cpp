@@ -71,7 +71,7 @@ sim::Scenario musicScenario(const MusicPaintOptions& o, const LoadedMusic& m, co
 mapping::MusicPainter makePainter(const MusicPaintOptions& o, const LoadedMusic& m, const sim::Scenario& s) {
     const mapping::MappingSettings settings =
         o.mappingFile ? mapping::loadMappingSettings(*o.mappingFile) : mapping::MappingSettings{};
-    mapping::MusicPainter painter(settings, mapping::loadPalette(sim::assetPath("palettes/plutchik.json").string()),
+    mapping::MusicPainter painter(settings, bundledPalette(),
                                   s.canvas);
     painter.setMusic(m.analysis);
     return painter;
@@ -253,7 +253,7 @@ int runWheel(const WheelOptions& o) {
     if (!key) throw InputError("", "--key", "expected a key such as 'C major' or 'F# minor', got '" + o.key + "'");
     const mapping::MappingSettings settings =
         o.mappingFile ? mapping::loadMappingSettings(*o.mappingFile) : mapping::MappingSettings{};
-    const auto palette = mapping::loadPalette(sim::assetPath("palettes/plutchik.json").string());
+    const auto palette = bundledPalette();
     canvas::writePng(o.out, chordWheelPicture(settings, palette, *key, o.sizePx),
                      {{"Software", "swarmpaint"}, {"Title", "chord wheel in " + music::toString(*key)}});
     std::printf("wrote %s\n", std::filesystem::absolute(o.out).c_str());

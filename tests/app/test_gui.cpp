@@ -409,7 +409,7 @@ TEST(GuiMusic, UntouchedWindowPaintsWhatRenderPaints) {
     options.viaAudio = true;
     const app::LoadedMusic music = app::loadMusic(demoMusic(), options);
     mapping::MusicPainter painter(mapping::MappingSettings{},
-                                  mapping::loadPalette(sim::assetPath("palettes/plutchik.json").string()),
+                                  app::bundledPalette(),
                                   shortScenario().canvas);
     painter.setMusic(music.analysis);
     app::MusicRun run(shortScenario(), painter);

@@ -73,7 +73,7 @@ HueShares paint(const music::MidiFile& midi, int setup) {
     sim::applySetup(s, sim::loadSetup(setup));
     s.duration = analysis.duration;
     mapping::MusicPainter painter(mapping::MappingSettings{},
-                                  mapping::loadPalette(sim::assetPath("palettes/plutchik.json").string()), s.canvas);
+                                  bundledPalette(), s.canvas);
     painter.setMusic(analysis);
     MusicRun run(s, painter);
     run.runUntil(s.duration);

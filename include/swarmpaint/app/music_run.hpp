@@ -36,6 +36,9 @@ struct MusicLoadOptions {
 LoadedMusic loadMusic(const std::string& path, const MusicLoadOptions& options,
                       const std::function<void(double fraction, const char* stage)>& progress = {});
 
+// The bundled Plutchik palette (assets/palettes/plutchik.json).
+mapping::Palette bundledPalette();
+
 // What a step of a music painting hands the simulation before it steps: the
 // painter moved to `musicSeconds`, its densities (through `scratch`, reused)
 // and L for the tempo, scaled from the user's L. MusicRun and the window
