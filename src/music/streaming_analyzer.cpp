@@ -26,19 +26,16 @@ StreamingAnalyzer::StreamingAnalyzer(StreamingConfig config) : m_config(std::mov
 
 void StreamingAnalyzer::process(const AudioBlock& block) {
     std::span<const float> rest = block.samples;
-    const std::size_t windowSamples = samplesOf(m_config.windowSeconds);
     while (!rest.empty()) {
         // Up to the next update, so updates do not depend on block sizes.
         const std::size_t take = std::min(rest.size(), m_nextUpdate - m_received);
         m_window.insert(m_window.end(), rest.begin(), rest.begin() + static_cast<std::ptrdiff_t>(take));
         m_received += take;
         rest = rest.subspan(take);
-        if (m_window.size() > windowSamples) {
-            const std::size_t drop = m_window.size() - windowSamples;
-            m_window.erase(m_window.begin(), m_window.begin() + static_cast<std::ptrdiff_t>(drop));
-            m_windowStart += drop;
-        }
         if (m_received == m_nextUpdate) {
+            // Trim to the window only now: between updates it may hold up to
+            // one update more (reserved), so blocks never move the samples.
+            trimWindow();
             update(false);
             m_nextUpdate += samplesOf(m_config.updateSeconds);
         }
@@ -46,8 +43,18 @@ void StreamingAnalyzer::process(const AudioBlock& block) {
     m_state.time = static_cast<double>(m_received) / kAnalysisRate;
 }
 
+void StreamingAnalyzer::trimWindow() {
+    const std::size_t windowSamples = samplesOf(m_config.windowSeconds);
+    if (m_window.size() <= windowSamples) return;
+    const std::size_t drop = m_window.size() - windowSamples;
+    m_window.erase(m_window.begin(), m_window.begin() + static_cast<std::ptrdiff_t>(drop));
+    m_windowStart += drop;
+}
+
 void StreamingAnalyzer::finish() {
-    if (m_received > 0) update(true);
+    if (m_received == 0) return;
+    trimWindow();
+    update(true);
 }
 
 void StreamingAnalyzer::decide(const AnalysedSegment& segment) {

@@ -60,6 +60,8 @@ public:
 
 private:
     void update(bool final);
+    // Drops what is older than the window (only before an update).
+    void trimWindow();
     void decide(const AnalysedSegment& segment);
 
     StreamingConfig m_config;
