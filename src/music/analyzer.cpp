@@ -47,25 +47,30 @@ std::vector<ChordSegment> decode(const ChordModel& model, const MusicFeatures& f
     return decodeChordsOnline(model, frames, lag);
 }
 
-// The cadential 6-4: the key's tonic triad over its fifth reads as V.
-Chord readCadentialSixFour(const Chord& c, const Key& key) {
+// The cadential 6-4: the tonic triad over the dominant in the bass, going on
+// to V or V7 over the same bass. Its sixth and fourth are appoggiaturas to
+// V's fifth and third, so analysts (and the function table) read it as V.
+bool isCadentialSixFour(const Chord& c, const Chord& next, const Key& key) {
+    const int dominant = (key.tonic + 7) % 12;
     const ChordQuality tonic = key.minor ? ChordQuality::Min : ChordQuality::Maj;
-    if (c.root == key.tonic && c.quality == tonic && c.bassInterval() == 7) {
-        return makeChord((key.tonic + 7) % 12, ChordQuality::Maj);
-    }
-    return c;
+    const bool sixFour = c.root == key.tonic && c.quality == tonic && c.bassInterval() == 7;
+    const bool toDominant = next.root == dominant && next.bassInterval() == 0 &&
+                            (next.quality == ChordQuality::Maj || next.quality == ChordQuality::Dom7);
+    return sixFour && toDominant;
 }
 
 // Turns decoded chords into segments with their local key and harmonic function.
 void attachKeysAndFunctions(Analysis& a, const std::vector<ChordSegment>& chords, bool sixFour) {
-    for (const auto& c : chords) {
+    for (std::size_t i = 0; i < chords.size(); ++i) {
+        const ChordSegment& c = chords[i];
         AnalysedSegment s;
         s.start = c.start;
         s.end = std::min(c.end, std::max(a.duration, c.start));
         if (s.end <= s.start) continue;
         s.chord = c.chord;
         s.key = keyAt(a.localKeys, 0.5 * (s.start + s.end));
-        if (sixFour) s.chord = readCadentialSixFour(s.chord, s.key);
+        if (sixFour && i + 1 < chords.size() && isCadentialSixFour(c.chord, chords[i + 1].chord, s.key))
+            s.chord = makeChord((s.key.tonic + 7) % 12, ChordQuality::Maj);
         s.function = classify(s.chord, s.key);
         s.confidence = c.confidence;
         a.segments.push_back(s);
@@ -91,8 +96,9 @@ Analysis analyseFrames(const MusicFeatures& f, const AnalysisOptions& o) {
     const ChordModel model(cc);
     a.globalKey = estimateGlobalKey(frames, o.keys);
     a.localKeys = estimateLocalKeys(frames, o.keys);
-    const auto chords = decode(model, f, a.localKeys, o);
-    attachKeysAndFunctions(a, chords, f.symbolic ? o.cadentialSixFourMidi : o.cadentialSixFourAudio);
+    auto chords = decode(model, f, a.localKeys, o);
+    holdChordsThroughRests(chords, o.restHoldSeconds);
+    attachKeysAndFunctions(a, chords, o.cadentialSixFour);
     return a;
 }
 

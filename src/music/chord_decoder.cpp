@@ -542,4 +542,24 @@ std::vector<ChordSegment> decodeChordSpansOnline(const ChordModel& model, std::s
     return spanSegments(model, spans, path);
 }
 
+void holdChordsThroughRests(std::vector<ChordSegment>& segments, double seconds) {
+    if (!(seconds > 0.0)) return;
+    std::vector<ChordSegment> out;
+    out.reserve(segments.size());
+    for (ChordSegment& s : segments) {
+        if (s.chord.isNoChord() && !out.empty() && !out.back().chord.isNoChord()) {
+            const double held = std::min(s.end, s.start + seconds);
+            out.back().end = held;
+            if (s.end <= held) continue;
+            s.start = held;
+        } else if (!out.empty() && out.back().chord == s.chord && !s.chord.isNoChord()) {
+            // The chord after a short rest is the one before it: one segment.
+            out.back().end = s.end;
+            continue;
+        }
+        out.push_back(s);
+    }
+    segments = std::move(out);
+}
+
 }  // namespace swarmpaint::music

@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string_view>
+#include <vector>
 
 namespace swarmpaint::music {
 namespace {
@@ -118,14 +120,12 @@ TEST(Analyzer, LabHasOneLinePerSegment) {
     EXPECT_EQ(lab.rfind("0.000000\t", 0), 0u);
 }
 
-TEST(Analyzer, CadentialSixFourReadsAsTheDominantInMidi) {
-    // I IV I64 V7 I in C major, 2 s each, 4 times: the I64 (C E G over G)
-    // must come out as G:maj, as analysts label it.
+// Chords of 2 s each (MIDI note numbers), the sequence played `times` times.
+MidiFile blockChords(const std::vector<std::vector<int>>& chords, int times) {
     MidiFile m;
     m.tempos.push_back({0.0, 0, 500000.0});
-    const std::vector<std::vector<int>> chords{{48, 60, 64, 67}, {53, 60, 65, 69}, {43, 60, 64, 67}, {43, 59, 62, 65, 67}, {48, 60, 64, 67}};
     double t = 0.0;
-    for (int rep = 0; rep < 4; ++rep) {
+    for (int rep = 0; rep < times; ++rep) {
         for (const auto& c : chords) {
             for (int p : c) m.notes.push_back({t, t + 1.95, p, 80, 0, 0});
             t += 2.0;
@@ -133,6 +133,19 @@ TEST(Analyzer, CadentialSixFourReadsAsTheDominantInMidi) {
     }
     m.duration = t;
     std::sort(m.notes.begin(), m.notes.end(), [](const MidiNote& a, const MidiNote& b) { return a.start < b.start; });
+    return m;
+}
+
+bool hasLabel(const Analysis& a, std::string_view harte) {
+    for (const auto& s : a.segments)
+        if (toHarte(s.chord) == harte) return true;
+    return false;
+}
+
+TEST(Analyzer, CadentialSixFourBeforeTheDominantReadsAsTheDominant) {
+    // I IV I64 V7 I in C major, 2 s each, 4 times: the I64 (C E G over G)
+    // must come out as G:maj, as analysts label it.
+    const MidiFile m = blockChords({{48, 60, 64, 67}, {53, 60, 65, 69}, {43, 60, 64, 67}, {43, 59, 62, 65, 67}, {48, 60, 64, 67}}, 4);
     const Analysis a = analyseMidi(m);
     ASSERT_EQ(toString(a.globalKey), "C major");
     const auto expected = [](double time) {
@@ -145,12 +158,47 @@ TEST(Analyzer, CadentialSixFourReadsAsTheDominantInMidi) {
     };
     // Tolerance: 85 % of the time (chord edges); the V7 over G is in root position.
     EXPECT_GE(agreement(a, expected), 0.85);
+    EXPECT_FALSE(hasLabel(a, "C:maj/5"));
     AnalysisOptions plain;
-    plain.cadentialSixFourMidi = false;
-    const Analysis b = analyseMidi(m, plain);
-    bool sawSixFour = false;
-    for (const auto& s : b.segments) sawSixFour = sawSixFour || toHarte(s.chord) == "C:maj/5";
-    EXPECT_TRUE(sawSixFour);
+    plain.cadentialSixFour = false;
+    EXPECT_TRUE(hasLabel(analyseMidi(m, plain), "C:maj/5"));
+}
+
+TEST(Analyzer, SixFourThatDoesNotGoToTheDominantStaysTheTonic) {
+    // I IV I64 I: the 6-4 returns to the tonic (a passing or arpeggiated 6-4,
+    // not a cadence), so it is the tonic triad over its fifth.
+    const MidiFile m = blockChords({{48, 60, 64, 67}, {53, 60, 65, 69}, {43, 60, 64, 67}, {48, 60, 64, 67}}, 4);
+    const Analysis a = analyseMidi(m);
+    ASSERT_EQ(toString(a.globalKey), "C major");
+    EXPECT_TRUE(hasLabel(a, "C:maj/5"));
+    for (const auto& s : a.segments) EXPECT_NE(s.chord.root, 7) << toHarte(s.chord) << " at " << s.start;
+}
+
+TEST(Analyzer, StaccatoChordsCarryOnThroughTheirRests) {
+    // I IV V7 I struck for 0.5 s with 1.5 s of silence after each: the
+    // harmony goes on through the rests, so nothing between the first and
+    // the last chord is N, and each chord lasts until the next is struck.
+    MidiFile m = blockChords({{48, 60, 64, 67}, {53, 60, 65, 69}, {43, 59, 62, 65, 67}, {48, 60, 64, 67}}, 3);
+    for (auto& n : m.notes) n.end = n.start + 0.5;
+    const Analysis a = analyseMidi(m);
+    for (const auto& s : a.segments) {
+        if (s.start > 0.3 && s.end < m.duration - 2.0) {
+            EXPECT_FALSE(s.chord.isNoChord()) << "N at " << s.start << " s";
+        }
+    }
+    const auto expected = [](double time) {
+        switch (static_cast<int>(time / 2.0) % 4) {
+            case 1: return makeChord(5, ChordQuality::Maj);
+            case 2: return makeChord(7, ChordQuality::Dom7, 0);
+            default: return makeChord(0, ChordQuality::Maj);
+        }
+    };
+    EXPECT_GE(agreement(a, expected), 0.85);
+    AnalysisOptions strict;
+    strict.restHoldSeconds = 0.0;
+    bool sawRest = false;
+    for (const auto& s : analyseMidi(m, strict).segments) sawRest = sawRest || (s.chord.isNoChord() && s.start > 0.3);
+    EXPECT_TRUE(sawRest);
 }
 
 TEST(BeatLevel, SlowMusicIsNotReadAtFourTimesItsBeat) {

@@ -311,5 +311,34 @@ TEST(ChordSpans, FallingFifthDecidesAnAmbiguousResolution) {
     EXPECT_EQ(with.front().chord.root, 7);
 }
 
+TEST(ChordSegments, ChordsHoldThroughRests) {
+    auto seg = [](double start, double end, Chord chord) {
+        ChordSegment s;
+        s.start = start;
+        s.end = end;
+        s.chord = chord;
+        return s;
+    };
+    const Chord c = makeChord(0, ChordQuality::Maj), g = makeChord(7, ChordQuality::Dom7);
+    // N at the start stays (nothing sounded before it); a 1 s rest inside C
+    // joins the two Cs; the 6 s silence after G holds G for 4 s, then is N.
+    std::vector<ChordSegment> s{seg(0, 1, Chord{}), seg(1, 3, c), seg(3, 4, Chord{}), seg(4, 5, c), seg(5, 6, g), seg(6, 12, Chord{})};
+    holdChordsThroughRests(s, 4.0);
+    ASSERT_EQ(s.size(), 4u);
+    EXPECT_TRUE(s[0].chord.isNoChord());
+    EXPECT_EQ(s[1].chord, c);
+    EXPECT_DOUBLE_EQ(s[1].start, 1.0);
+    EXPECT_DOUBLE_EQ(s[1].end, 5.0);
+    EXPECT_EQ(s[2].chord, g);
+    EXPECT_DOUBLE_EQ(s[2].end, 10.0);
+    EXPECT_TRUE(s[3].chord.isNoChord());
+    EXPECT_DOUBLE_EQ(s[3].start, 10.0);
+    EXPECT_DOUBLE_EQ(s[3].end, 12.0);
+    // 0 s: every silence is N, nothing changes.
+    std::vector<ChordSegment> t{seg(0, 1, c), seg(1, 2, Chord{}), seg(2, 3, c)};
+    holdChordsThroughRests(t, 0.0);
+    EXPECT_EQ(t.size(), 3u);
+}
+
 }  // namespace
 }  // namespace swarmpaint::music

@@ -50,12 +50,17 @@ struct AnalysisOptions {
     bool onsetBeatsForTempo = true;
     bool onsetBeatsForChords = false;   // measured: aubio's beats place the chord spans slightly better
     // Read the local tonic triad with its fifth in the bass (I 6-4 / i 6-4)
-    // as the dominant: the cadential 6-4, whose sixth and fourth are
-    // suspensions of V's fifth and third (C E G over G in C major is V).
-    // Measured on dev: MIDI majmin +0.011, audio -0.009 (the audio bass
-    // chroma finds a 6-4 where there is none too often), so MIDI only.
-    bool cadentialSixFourMidi = true;
-    bool cadentialSixFourAudio = false;
+    // going on to V or V7 in root position as the dominant: the cadential
+    // 6-4, whose sixth and fourth are appoggiaturas to V's fifth and third
+    // (C E G over G, then G B D, in C major is V). Measured on dev: audio
+    // majmin +0.007, MIDI +0.019 against no rule; the same rule without the
+    // V after it cost audio 0.009 (the bass chroma finds a 6-4 where there
+    // is none too often).
+    bool cadentialSixFour = true;
+    // s: a chord carries on through the first this many seconds of a rest
+    // (holdChordsThroughRests); 0 = every silence is N. Measured on dev:
+    // MIDI majmin +0.019, audio +0.009.
+    double restHoldSeconds = 4.0;
     BeatLevelConfig beatLevel;
     OnsetBeatConfig onsetBeats;   // our onset beat tracker (audio when onsetBeatsFor*, MIDI performances)
     double maxSpanSeconds = 0.5;  // s: longer inter-beat gaps are cut into spans this long at most

@@ -218,4 +218,12 @@ private:
 std::vector<ChordSegment> decodeChordsOnline(const ChordModel& model, std::span<const ChromaFrame> frames,
                                              int lagFrames);
 
+// A harmony holds through a rest: the first `seconds` of every N segment that
+// follows a chord become that chord (merged into its segment); a longer
+// silence is N from then on. Causal (a span's reading depends only on what
+// came before it), so the online decoders use it too. Analysts' chords and
+// the painting both carry on through a rest in a phrase; without this every
+// staccato gap and breath in MIDI and dry recordings reads as "no chord".
+void holdChordsThroughRests(std::vector<ChordSegment>& segments, double seconds);
+
 }  // namespace swarmpaint::music
