@@ -35,7 +35,10 @@ struct ChordModelConfig {
     // or 6th for four-note chords) besides the root.
     bool inversions = true;
     double trebleWeight = 3.0;       // concentration of the treble term per ~46 ms frame
-    double bassWeight = 1.0;         // concentration of the bass term per frame
+    // Concentration of the bass term per frame. 0.5 since the rest hold and
+    // the cadential 6-4 rule: dev majmin audio 0.746 -> 0.750, MIDI 0.780 ->
+    // 0.788 (1.0 before; 0.3 and 0.7 no better).
+    double bassWeight = 0.5;
     double toneFloor = 0.2;          // share of the treble profile outside the chord's tones (real chroma carries passing notes and partials)
     double bassFloor = 0.35;         // share of the bass profile off the bass note
     double meanChordSeconds = 1.2;   // expected time between chord changes
