@@ -59,8 +59,15 @@ bool isCadentialSixFour(const Chord& c, const Chord& next, const Key& key) {
     return sixFour && toDominant;
 }
 
-// Turns decoded chords into segments with their local key and harmonic function.
-void attachKeysAndFunctions(Analysis& a, const std::vector<ChordSegment>& chords, bool sixFour) {
+// Turns decoded chords into segments with their local key and harmonic
+// function. The cadential 6-4 (sixFour) is known once the V after it is:
+// offline that is the whole segment; causally (lookAhead >= 0) only its
+// last lookAhead seconds, which are decided after the V has begun.
+void attachKeysAndFunctions(Analysis& a, const std::vector<ChordSegment>& chords, bool sixFour, double lookAhead) {
+    auto push = [&a](AnalysedSegment s) {
+        s.function = classify(s.chord, s.key);
+        a.segments.push_back(s);
+    };
     for (std::size_t i = 0; i < chords.size(); ++i) {
         const ChordSegment& c = chords[i];
         AnalysedSegment s;
@@ -69,11 +76,18 @@ void attachKeysAndFunctions(Analysis& a, const std::vector<ChordSegment>& chords
         if (s.end <= s.start) continue;
         s.chord = c.chord;
         s.key = keyAt(a.localKeys, 0.5 * (s.start + s.end));
-        if (sixFour && i + 1 < chords.size() && isCadentialSixFour(c.chord, chords[i + 1].chord, s.key))
-            s.chord = makeChord((s.key.tonic + 7) % 12, ChordQuality::Maj);
-        s.function = classify(s.chord, s.key);
         s.confidence = c.confidence;
-        a.segments.push_back(s);
+        if (sixFour && i + 1 < chords.size() && isCadentialSixFour(c.chord, chords[i + 1].chord, s.key)) {
+            const double from = lookAhead >= 0.0 ? std::max(s.start, s.end - lookAhead) : s.start;
+            if (from > s.start) {
+                AnalysedSegment before = s;
+                before.end = from;
+                push(before);
+                s.start = from;
+            }
+            s.chord = makeChord((s.key.tonic + 7) % 12, ChordQuality::Maj);
+        }
+        push(s);
     }
 }
 
@@ -98,7 +112,7 @@ Analysis analyseFrames(const MusicFeatures& f, const AnalysisOptions& o) {
     a.localKeys = estimateLocalKeys(frames, o.keys);
     auto chords = decode(model, f, a.localKeys, o);
     holdChordsThroughRests(chords, o.restHoldSeconds);
-    attachKeysAndFunctions(a, chords, o.cadentialSixFour);
+    attachKeysAndFunctions(a, chords, o.cadentialSixFour, o.online ? o.lagSeconds : -1.0);
     return a;
 }
 

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -162,6 +163,29 @@ TEST(Analyzer, CadentialSixFourBeforeTheDominantReadsAsTheDominant) {
     AnalysisOptions plain;
     plain.cadentialSixFour = false;
     EXPECT_TRUE(hasLabel(analyseMidi(m, plain), "C:maj/5"));
+}
+
+TEST(Analyzer, CausalDecoderKnowsTheSixFourOnlyOnceTheDominantIsHeard) {
+    // Online, a span is decided lag seconds after it ends: only the 6-4's
+    // last half second (decided after the V has begun) can be read as V.
+    const MidiFile m = blockChords({{48, 60, 64, 67}, {53, 60, 65, 69}, {43, 60, 64, 67}, {43, 59, 62, 65, 67}, {48, 60, 64, 67}}, 4);
+    AnalysisOptions online;
+    online.online = true;
+    online.lagSeconds = 0.5;
+    const Analysis a = analyseMidi(m, online);
+    auto chordAt = [&a](double t) {
+        for (const auto& s : a.segments)
+            if (t >= s.start && t < s.end) return toHarte(s.chord);
+        return std::string("-");
+    };
+    int early = 0, late = 0;
+    for (int rep = 0; rep < 4; ++rep) {
+        const double sixFour = 10.0 * rep + 4.0;   // the I64 sounds over [sixFour, sixFour + 2)
+        early += chordAt(sixFour + 0.8) == "C:maj/5";
+        late += chordAt(sixFour + 1.8) == "G:maj";
+    }
+    EXPECT_GE(early, 3);
+    EXPECT_GE(late, 3);
 }
 
 TEST(Analyzer, SixFourThatDoesNotGoToTheDominantStaysTheTonic) {
