@@ -33,8 +33,8 @@ double qualityPrior(ChordQuality q, const ChordModelConfig& c) {
         case ChordQuality::Dom7: return c.dominantSeventhPrior;
         case ChordQuality::Maj7:
         case ChordQuality::Min7: return c.seventhPrior;
+        case ChordQuality::Dim7: return c.diminishedSeventhPrior;
         case ChordQuality::Dim:
-        case ChordQuality::Dim7:
         case ChordQuality::Hdim7: return c.diminishedPrior;
         default: return c.otherPrior;
     }

@@ -77,12 +77,14 @@ TEST(ChordDecoder, CleanChromaGivesEveryChord) {
 }
 
 // The decoder's machinery with all three seventh chords equally likely, and
-// each a little less likely than a triad (the default priors follow tonal
-// music, where the 7 chord is common and maj7 and min7 are rare; they are
-// measured on the dev corpus, not here).
+// each a little less likely than a triad, and the dim7 as likely as the dim
+// triad (the default priors follow tonal music, where the 7 and dim7 chords
+// are common and maj7 and min7 rare; they are measured on the dev corpus,
+// not here).
 ChordModelConfig evenSevenths() {
     ChordModelConfig c;
     c.seventhPrior = c.dominantSeventhPrior = -0.7;
+    c.diminishedSeventhPrior = c.diminishedPrior;
     return c;
 }
 

@@ -78,7 +78,7 @@ struct ChordModelConfig {
     // Spans (beat-synchronous decoding): a span of n frames weighs n^this frames.
     double spanEvidenceExponent = 0.7;
     // Log prior of a quality relative to maj (0): rarer qualities need more evidence.
-    // diminishedPrior: dim, dim7, hdim7 (functional chords of common-practice
+    // diminishedPrior: dim, hdim7 (functional chords of common-practice
     // harmony: leading-tone chords); otherPrior: aug, maj6, min6, sus4 (mostly
     // surface readings of suspensions and added tones).
     // dominantSeventhPrior: the 7 chord (V7 and applied dominants, common in
@@ -86,6 +86,11 @@ struct ChordModelConfig {
     // with a passing or suspended tone).
     double minPrior = -0.2, dominantSeventhPrior = -0.2, seventhPrior = -1.2, diminishedPrior = -0.8, otherPrior = -1.6,
            inversionPrior = -0.2;
+    // The diminished seventh (vii o7, applied or not: a common chord of the
+    // period whose four minor thirds nothing else has) no rarer than maj:
+    // dev audio functions 0.537 -> 0.550 (its category, 10 % of the time,
+    // was mostly read as a rootless 7 chord), majmin 0.750 -> 0.749.
+    double diminishedSeventhPrior = 0.0;
 };
 
 class ChordModel {
