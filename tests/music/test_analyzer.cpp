@@ -16,21 +16,28 @@
 namespace swarmpaint::music {
 namespace {
 
-// I IV V7 I in C major, two seconds a chord, bass an octave below, 3 times.
-MidiFile cadenceMidi() {
+// Chords of 2 s each (MIDI note numbers), the sequence played `times` times.
+MidiFile blockChords(const std::vector<std::vector<int>>& chords, int times) {
     MidiFile m;
-    m.ticksPerQuarter = 480;
-    m.tempos.push_back({0.0, 0, 500000.0});   // 120 BPM
-    const std::vector<std::vector<int>> chords{{48, 60, 64, 67}, {53, 60, 65, 69}, {43, 59, 62, 65, 67}, {48, 60, 64, 67}};
+    m.tempos.push_back({0.0, 0, 500000.0});
     double t = 0.0;
-    for (int rep = 0; rep < 3; ++rep) {
+    for (int rep = 0; rep < times; ++rep) {
         for (const auto& c : chords) {
             for (int p : c) m.notes.push_back({t, t + 1.95, p, 80, 0, 0});
             t += 2.0;
         }
     }
     m.duration = t;
+    std::stable_sort(m.notes.begin(), m.notes.end(), [](const MidiNote& a, const MidiNote& b) { return a.start < b.start; });
     return m;
+}
+
+// I IV V7 I in C major, 2 s a chord, three times.
+MidiFile cadenceMidi() { return blockChords({{48, 60, 64, 67}, {53, 60, 65, 69}, {43, 59, 62, 65, 67}, {48, 60, 64, 67}}, 3); }
+
+// I IV I64 V7 I in C major, 2 s a chord, four times.
+MidiFile cadentialSixFourMidi() {
+    return blockChords({{48, 60, 64, 67}, {53, 60, 65, 69}, {43, 60, 64, 67}, {43, 59, 62, 65, 67}, {48, 60, 64, 67}}, 4);
 }
 
 // A small additive piano-like synth: partials 1/k, slight inharmonicity, decay.
@@ -121,22 +128,6 @@ TEST(Analyzer, LabHasOneLinePerSegment) {
     EXPECT_EQ(lab.rfind("0.000000\t", 0), 0u);
 }
 
-// Chords of 2 s each (MIDI note numbers), the sequence played `times` times.
-MidiFile blockChords(const std::vector<std::vector<int>>& chords, int times) {
-    MidiFile m;
-    m.tempos.push_back({0.0, 0, 500000.0});
-    double t = 0.0;
-    for (int rep = 0; rep < times; ++rep) {
-        for (const auto& c : chords) {
-            for (int p : c) m.notes.push_back({t, t + 1.95, p, 80, 0, 0});
-            t += 2.0;
-        }
-    }
-    m.duration = t;
-    std::sort(m.notes.begin(), m.notes.end(), [](const MidiNote& a, const MidiNote& b) { return a.start < b.start; });
-    return m;
-}
-
 bool hasLabel(const Analysis& a, std::string_view harte) {
     for (const auto& s : a.segments)
         if (toHarte(s.chord) == harte) return true;
@@ -146,7 +137,7 @@ bool hasLabel(const Analysis& a, std::string_view harte) {
 TEST(Analyzer, CadentialSixFourBeforeTheDominantReadsAsTheDominant) {
     // I IV I64 V7 I in C major, 2 s each, 4 times: the I64 (C E G over G)
     // must come out as G:maj, as analysts label it.
-    const MidiFile m = blockChords({{48, 60, 64, 67}, {53, 60, 65, 69}, {43, 60, 64, 67}, {43, 59, 62, 65, 67}, {48, 60, 64, 67}}, 4);
+    const MidiFile m = cadentialSixFourMidi();
     const Analysis a = analyseMidi(m);
     ASSERT_EQ(toString(a.globalKey), "C major");
     const auto expected = [](double time) {
@@ -168,7 +159,7 @@ TEST(Analyzer, CadentialSixFourBeforeTheDominantReadsAsTheDominant) {
 TEST(Analyzer, CausalDecoderKnowsTheSixFourOnlyOnceTheDominantIsHeard) {
     // Online, a span is decided lag seconds after it ends: only the 6-4's
     // last half second (decided after the V has begun) can be read as V.
-    const MidiFile m = blockChords({{48, 60, 64, 67}, {53, 60, 65, 69}, {43, 60, 64, 67}, {43, 59, 62, 65, 67}, {48, 60, 64, 67}}, 4);
+    const MidiFile m = cadentialSixFourMidi();
     AnalysisOptions online;
     online.online = true;
     online.lagSeconds = 0.5;
@@ -202,7 +193,7 @@ TEST(Analyzer, StaccatoChordsCarryOnThroughTheirRests) {
     // I IV V7 I struck for 0.5 s with 1.5 s of silence after each: the
     // harmony goes on through the rests, so nothing between the first and
     // the last chord is N, and each chord lasts until the next is struck.
-    MidiFile m = blockChords({{48, 60, 64, 67}, {53, 60, 65, 69}, {43, 59, 62, 65, 67}, {48, 60, 64, 67}}, 3);
+    MidiFile m = cadenceMidi();
     for (auto& n : m.notes) n.end = n.start + 0.5;
     const Analysis a = analyseMidi(m);
     for (const auto& s : a.segments) {
