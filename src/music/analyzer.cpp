@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 namespace swarmpaint::music {
 namespace {
@@ -189,53 +190,87 @@ double quartersAt(const MidiFile& midi, double t) {
 
 }  // namespace
 
-// Onsets recurring after dotted quarters at least this much more often than
-// after quarters mark a compound metre (6/8, 9/8, 12/8). Measured on the dev
-// score MIDIs: compound 0.99-1.14 (most >= 1.02), simple metres 0.52-1.01.
-constexpr double kCompoundRatio = 1.015;
+// The onset strength recurring after dotted quarters (and dotted halves) at
+// least this much more than after quarters (and halves) marks a compound
+// metre (6/8, 9/8, 12/8). Measured on the dev score MIDIs: compound and 3/8
+// 1.13-3.4, the simple metres 0.46-0.87.
+constexpr double kCompoundRatio = 1.0;
 
 bool tempoMapFitsOnsets(const MidiFile& midi) {
     if (midi.notes.size() < 16) return true;
-    // An onset fits when it lies within 15 ms of a sixteenth or a triplet
-    // eighth of the map's beat grid. Quantised (score) files fit everywhere;
-    // a performance recorded against a nominal tempo fits by chance, about
-    // 35-40 % of the time at 120 BPM; scores with grace notes, 32nds or
-    // tuplets of slow movements still fit 70-100 %.
-    std::size_t fit = 0;
+    // A quantised (score) file puts its onsets on a few places of the beat:
+    // the sixteenths, triplets, 32nds, grace-note offsets of its notation. A
+    // performance recorded against a nominal tempo spreads them over every
+    // tick. Measured on the dev MIDIs: the 12 most common places hold >= 90 %
+    // of every score's onsets, <= 30 % of every performance's.
+    const long tpq = std::max(1, midi.ticksPerQuarter);
+    std::vector<long> places;
+    places.reserve(midi.notes.size());
     for (const auto& n : midi.notes) {
-        double usPerQuarter = 500000.0;   // the tempo at the note
-        for (const auto& tc : midi.tempos) {
-            if (tc.time > n.start) break;
-            usPerQuarter = tc.microsecondsPerQuarter;
-        }
-        const double q = quartersAt(midi, n.start);
-        bool ok = false;
-        for (double grid : {0.25, 1.0 / 3.0}) {
-            const double off = std::abs(q - std::round(q / grid) * grid);   // quarters
-            ok = ok || off * usPerQuarter * 1e-6 < 0.015;
-        }
-        fit += ok ? 1u : 0u;
+        const long tick = std::lround(quartersAt(midi, n.start) * static_cast<double>(tpq));
+        places.push_back(((tick % tpq) + tpq) % tpq);
     }
-    return static_cast<double>(fit) >= 0.6 * static_cast<double>(midi.notes.size());
+    std::sort(places.begin(), places.end());
+    std::vector<std::size_t> counts;
+    for (std::size_t i = 0; i < places.size();) {
+        std::size_t j = i;
+        while (j < places.size() && places[j] == places[i]) ++j;
+        counts.push_back(j - i);
+        i = j;
+    }
+    std::sort(counts.begin(), counts.end(), std::greater<>());
+    std::size_t top = 0;
+    for (std::size_t k = 0; k < counts.size() && k < 12; ++k) top += counts[k];
+    return static_cast<double>(top) >= 0.6 * static_cast<double>(midi.notes.size());
 }
 
 bool looksCompound(const MidiFile& midi) {
-    // Onset positions in 1/24 quarters (sixteenths and triplets are whole).
-    std::vector<long> pos;
-    pos.reserve(midi.notes.size());
-    for (const auto& n : midi.notes) pos.push_back(std::lround(quartersAt(midi, n.start) * 24.0));
-    std::sort(pos.begin(), pos.end());
-    pos.erase(std::unique(pos.begin(), pos.end()), pos.end());
-    if (pos.size() < 16) return false;
-    // Share of onset positions with another onset `lag` later.
-    auto coincidence = [&](long lag) {
-        std::size_t n = 0;
-        for (long p : pos) n += std::binary_search(pos.begin(), pos.end(), p + lag) ? 1u : 0u;
-        return static_cast<double>(n) / static_cast<double>(pos.size());
+    // Onset strength on a grid of 1/24 quarters (sixteenths and triplets are
+    // whole): each note adds its length in quarters (at most 4), so the long
+    // notes and full chords that mark the beat and the bar count most.
+    std::vector<double> weight;
+    std::size_t onsets = 0;
+    for (const auto& n : midi.notes) {
+        const double q = quartersAt(midi, n.start);
+        const long k = std::lround(q * 24.0);
+        if (k < 0) continue;
+        if (static_cast<std::size_t>(k) >= weight.size()) weight.resize(static_cast<std::size_t>(k) + 1, 0.0);
+        if (weight[static_cast<std::size_t>(k)] == 0.0) ++onsets;
+        weight[static_cast<std::size_t>(k)] += std::clamp(quartersAt(midi, n.end) - q, 1.0 / 24.0, 4.0);
+    }
+    if (onsets < 16) return false;
+    auto correlation = [&](std::size_t lag) {
+        double sum = 0.0;
+        for (std::size_t i = 0; i + lag < weight.size(); ++i) sum += weight[i] * weight[i + lag];
+        return sum;
     };
-    const double binary = coincidence(24) + coincidence(48);    // one and two quarters
-    const double ternary = coincidence(36) + coincidence(72);   // one and two dotted quarters
-    return ternary > kCompoundRatio * binary;
+    // Compound when the strength recurs more after a dotted quarter than
+    // after a quarter (the beat) and more after a dotted half than after a
+    // half (the bar of 6/8 against 2/4): 3/4 recurs after a dotted half
+    // only, a 2/4 full of triplets after a dotted quarter only.
+    const double beat = correlation(36) / std::max(correlation(24), 1e-12);
+    const double bar = correlation(72) / std::max(correlation(48), 1e-12);
+    return std::min(beat, bar) > kCompoundRatio;
+}
+
+double beatQuarters(const MidiFile& midi) {
+    if (midi.timeSignatures.empty()) return looksCompound(midi) ? 1.5 : 1.0;
+    // The time signature in force longest names the beat: the note value of
+    // its denominator (the half in 2/2, the eighth in 3/8), three of them in
+    // a compound metre (6/8, 9/8, 12/8, 6/4, 9/16 ...).
+    const TimeSignatureEvent* longest = nullptr;
+    double longestSeconds = -1.0;
+    for (std::size_t i = 0; i < midi.timeSignatures.size(); ++i) {
+        const double end = i + 1 < midi.timeSignatures.size() ? midi.timeSignatures[i + 1].time : midi.duration;
+        const double seconds = end - midi.timeSignatures[i].time;
+        if (seconds > longestSeconds) {
+            longestSeconds = seconds;
+            longest = &midi.timeSignatures[i];
+        }
+    }
+    const double unit = 4.0 / static_cast<double>(std::max(1, longest->denominator));   // quarters
+    const bool compound = longest->numerator > 3 && longest->numerator % 3 == 0 && longest->denominator >= 4;
+    return compound ? 3.0 * unit : unit;
 }
 
 MusicFeatures extractMidiFeatures(const MidiFile& midi) {
@@ -338,8 +373,7 @@ Analysis analyseMidi(const MidiFile& midi, const AnalysisOptions& options) {
                 break;
             }
         }
-        // The beat of a compound metre is the dotted quarter.
-        a.tempoBpm = looksCompound(midi) ? qpm / 1.5 : qpm;
+        a.tempoBpm = qpm / beatQuarters(midi);
     }
     return a;
 }

@@ -136,6 +136,66 @@ TEST(OnsetBeats, CompoundMetreGivesTheDottedQuarterBeat) {
     EXPECT_NEAR(analyseMidi(scoreOnGrid(false)).tempoBpm, 120.0, 1e-6);
 }
 
+TEST(OnsetBeats, ScoresWithFineFiguresStillFitTheirTempoMap) {
+    // A slow movement at 40 quarters per minute: 32nds, sextuplets and a
+    // grace note a 64th before some beats. Half of the onsets are off the
+    // sixteenth and triplet-eighth grid, but all lie on 15 places of the beat.
+    MidiFile m;
+    m.tempos.push_back({0.0, 0, 1.5e6});   // 40 quarters per minute
+    const double s = 1.5;                  // s per quarter
+    for (int beat = 0; beat < 40; ++beat) {
+        const std::vector<double> figure = beat % 2 == 0 ? std::vector<double>{0, 0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875}
+                                                         : std::vector<double>{0, 1.0 / 6, 2.0 / 6, 3.0 / 6, 4.0 / 6, 5.0 / 6};
+        for (double q : figure) m.notes.push_back({(beat + q) * s, (beat + q + 0.1) * s, 72, 70, 0, 0});
+        if (beat % 4 == 0 && beat > 0) m.notes.push_back({(beat - 1.0 / 16) * s, beat * s, 74, 60, 0, 0});
+    }
+    std::sort(m.notes.begin(), m.notes.end(), [](const MidiNote& a, const MidiNote& b) { return a.start < b.start; });
+    m.duration = 41 * s;
+    EXPECT_TRUE(tempoMapFitsOnsets(m));
+    EXPECT_NEAR(analyseMidi(m).tempoBpm, 40.0, 1e-6);
+}
+
+TEST(OnsetBeats, TheTimeSignatureNamesTheBeat) {
+    // Tolerance: exact arithmetic on the file's own map (120 quarters per minute).
+    MidiFile m = scoreOnGrid(false);
+    EXPECT_DOUBLE_EQ(beatQuarters(m), 1.0);   // no signature: the onsets say simple
+    m.timeSignatures = {{0.0, 2, 2}};
+    EXPECT_DOUBLE_EQ(beatQuarters(m), 2.0);   // alla breve: the half
+    EXPECT_NEAR(analyseMidi(m).tempoBpm, 60.0, 1e-6);
+    m.timeSignatures = {{0.0, 3, 8}};
+    EXPECT_DOUBLE_EQ(beatQuarters(m), 0.5);   // 3/8: the eighth
+    m.timeSignatures = {{0.0, 9, 16}};
+    EXPECT_DOUBLE_EQ(beatQuarters(m), 0.75);  // the dotted eighth
+    // The signature in force longest wins: a bar of 4/4, then 6/8.
+    m.timeSignatures = {{0.0, 4, 4}, {2.0, 6, 8}};
+    EXPECT_DOUBLE_EQ(beatQuarters(m), 1.5);
+    EXPECT_NEAR(analyseMidi(m).tempoBpm, 80.0, 1e-6);
+}
+
+TEST(OnsetBeats, ThreeFourIsNotCompoundNorAreTriplets) {
+    // 3/4: a bass note on each bar, quarters above; its strength recurs after
+    // a dotted half (the bar) but not after a dotted quarter.
+    MidiFile waltz;
+    waltz.tempos.push_back({0.0, 0, 500000.0});
+    for (int bar = 0; bar < 24; ++bar) {
+        waltz.notes.push_back({bar * 1.5, bar * 1.5 + 1.5, 43, 80, 0, 0});
+        for (int q = 0; q < 3; ++q) waltz.notes.push_back({bar * 1.5 + q * 0.5, bar * 1.5 + q * 0.5 + 0.4, 67 + q, 70, 0, 0});
+    }
+    std::sort(waltz.notes.begin(), waltz.notes.end(), [](const MidiNote& a, const MidiNote& b) { return a.start < b.start; });
+    waltz.duration = 36.0;
+    EXPECT_FALSE(looksCompound(waltz));
+    // 2/4 in running triplets with the bass on each quarter.
+    MidiFile triplets;
+    triplets.tempos.push_back({0.0, 0, 500000.0});
+    for (int beat = 0; beat < 64; ++beat) {
+        triplets.notes.push_back({beat * 0.5, beat * 0.5 + 0.5, 48, 80, 0, 0});
+        for (int k = 0; k < 3; ++k) triplets.notes.push_back({beat * 0.5 + k / 6.0, beat * 0.5 + (k + 1) / 6.0, 72 + k, 70, 0, 0});
+    }
+    std::sort(triplets.notes.begin(), triplets.notes.end(), [](const MidiNote& a, const MidiNote& b) { return a.start < b.start; });
+    triplets.duration = 32.0;
+    EXPECT_FALSE(looksCompound(triplets));
+}
+
 TEST(OnsetBeats, PerformanceMidiGetsItsTempoFromTheOnsets) {
     // Notes at 84 BPM (with jitter) in a file whose map says 120 BPM.
     const Analysis a = analyseMidi(notesAt(pattern(84.0, 60.0, 0.01, 0.0, 5)));

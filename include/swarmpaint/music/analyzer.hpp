@@ -114,13 +114,19 @@ MusicFeatures extractAudioFeatures(std::span<const float> samples, const Progres
 // MIDI: chroma from the notes; beats from the tempo map when the notes sit on
 // its grid (a score), else tracked from the note onsets (a performance).
 MusicFeatures extractMidiFeatures(const MidiFile& midi);
-// True when at least 60 % of the onsets lie within 15 ms of the tempo map's
-// sixteenth or triplet-eighth grid, i.e. the map describes the music.
+// True when the onsets fall on a few places of the tempo map's beat (at
+// least 60 % of them on its 12 most common ticks within a quarter), i.e. the
+// file is quantised to its map: a score, not a performance.
 bool tempoMapFitsOnsets(const MidiFile& midi);
-// True when, on the tempo map's quarter grid, onsets recur after one and two
-// dotted quarters clearly more often than after one and two quarters: a
-// compound metre, whose beat is the dotted quarter.
+// True when, on the tempo map's quarter grid, the onsets (weighted by their
+// notes' lengths) recur after a dotted quarter more than after a quarter and
+// after a dotted half more than after a half: a compound metre, whose beat
+// is the dotted quarter.
 bool looksCompound(const MidiFile& midi);
+// Quarter notes per beat of a score: from the time signature in force
+// longest when the file has one (2 in 2/2, 0.5 in 3/8, 1.5 in 6/8, 0.75 in
+// 9/16), else 1.5 when looksCompound and 1 otherwise.
+double beatQuarters(const MidiFile& midi);
 // Chords, keys, functions and tempo from features (audio or MIDI alike).
 Analysis analyseFeatures(const MusicFeatures& features, const AnalysisOptions& options = {});
 
