@@ -119,7 +119,7 @@ Analysis analyseFrames(const MusicFeatures& f, const AnalysisOptions& o) {
 
 }  // namespace
 
-double chooseBeatLevel(double trackedBpm, double medianChordSeconds, const BeatLevelConfig& c) {
+double chooseBeatLevel(double trackedBpm, double medianChordSeconds, double onsetsPerSecond, const BeatLevelConfig& c) {
     if (!(trackedBpm > 0.0)) return 0.0;
     const double factors[] = {0.25, 1.0 / 3.0, 0.5, 1.0, 2.0, 3.0};
     double best = trackedBpm, bestScore = -1e300;
@@ -137,6 +137,11 @@ double chooseBeatLevel(double trackedBpm, double medianChordSeconds, const BeatL
             const double o2 = std::log2(beatsPerChord / c.beatsPerChord);
             score += -0.5 * o2 * o2 / (c.rhythmOctaves * c.rhythmOctaves);
         }
+        // Surface rhythm: a few notes to the beat.
+        if (onsetsPerSecond > 0.0 && c.onsetOctaves > 0.0) {
+            const double o3 = std::log2(onsetsPerSecond * 60.0 / bpm / c.onsetsPerBeat);
+            score += -0.5 * o3 * o3 / (c.onsetOctaves * c.onsetOctaves);
+        }
         // aubio's own level is right more often than not on fast music.
         if (f == 1.0) score += c.trackerBonus;
         if (ternary) score -= c.ternaryPenalty;
@@ -146,6 +151,27 @@ double chooseBeatLevel(double trackedBpm, double medianChordSeconds, const BeatL
         }
     }
     return best;
+}
+
+double onsetDensity(std::span<const float> envelope, double rate) {
+    const std::size_t n = envelope.size();
+    if (n < 8 || !(rate > 0.0)) return 0.0;
+    std::vector<double> prefix(n + 1, 0.0);
+    for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + static_cast<double>(envelope[i]);
+    const auto half = static_cast<std::size_t>(std::max(1.0, rate));    // 1 s each side
+    const auto near = static_cast<std::size_t>(std::max(1.0, std::round(0.035 * rate)));
+    std::size_t peaks = 0;
+    for (std::size_t i = near; i + near < n; ++i) {
+        const float v = envelope[i];
+        if (!(v > 0.0f)) continue;
+        bool peak = true;
+        for (std::size_t j = i - near; j <= i + near && peak; ++j) peak = j == i || envelope[j] <= v;
+        if (!peak) continue;
+        const std::size_t lo = i > half ? i - half : 0, hi = std::min(n, i + half + 1);
+        const double mean = (prefix[hi] - prefix[lo]) / static_cast<double>(hi - lo);
+        if (static_cast<double>(v) > 2.0 * mean) ++peaks;
+    }
+    return static_cast<double>(peaks) * rate / static_cast<double>(n);
 }
 
 MusicFeatures extractAudioFeatures(std::span<const float> samples, const ProgressFn& progress,
@@ -298,6 +324,16 @@ MusicFeatures extractMidiFeatures(const MidiFile& midi) {
         onsets.reserve(midi.notes.size());
         for (const auto& n : midi.notes) onsets.emplace_back(n.start, n.velocity / 127.0);
         f.beats = trackBeatsFromOnsets(onsets, midi.duration).beats;
+        // Onsets per second, the notes of a chord (within 40 ms) as one.
+        std::size_t count = 0;
+        double last = -1.0;
+        for (const auto& n : midi.notes) {
+            if (last < 0.0 || n.start - last > 0.04) {
+                ++count;
+                last = n.start;
+            }
+        }
+        if (midi.duration > 0.0) f.onsetsPerSecond = static_cast<double>(count) / midi.duration;
     }
     return f;
 }
@@ -332,7 +368,10 @@ Analysis analyseFeatures(const MusicFeatures& features, const AnalysisOptions& o
     Analysis a = analyseFrames(*chordFeatures, options);
     a.beats = haveEnvelope && options.onsetBeatsForTempo ? tracked : features.beats;
     const TempoEstimate tempo = estimateTempoFromBeats(a.beats, features.duration);
-    a.tempoBpm = chooseBeatLevel(tempo.bpm, medianChordSeconds(a.segments), options.beatLevel);
+    const double density = features.onsetsPerSecond > 0.0 ? features.onsetsPerSecond
+                           : haveEnvelope ? onsetDensity(features.onsetEnvelope, features.onsetRate)
+                                          : 0.0;
+    a.tempoBpm = chooseBeatLevel(tempo.bpm, medianChordSeconds(a.segments), density, options.beatLevel);
     const double scale = tempo.bpm > 0.0 ? a.tempoBpm / tempo.bpm : 1.0;
     for (const auto& [t, bpm] : tempo.curve) a.tempoCurve.emplace_back(t, bpm * scale);
     return a;

@@ -226,5 +226,39 @@ TEST(BeatLevel, SlowMusicIsNotReadAtFourTimesItsBeat) {
     EXPECT_EQ(chooseBeatLevel(0.0, 1.0), 0.0);
 }
 
+TEST(BeatLevel, TheSurfaceRhythmTellsATatumFromABeat) {
+    // Tracked at 128 with chords every 1.9 s, harmony alone keeps 128. With
+    // two onsets a second (about one per tracked beat: the tracker is on the
+    // tatum of a slow movement) the choice goes to 64 or below; with eight a
+    // second (four sixteenths to a 128 beat) it stays.
+    EXPECT_NEAR(chooseBeatLevel(128.0, 1.9), 128.0, 1e-9);
+    EXPECT_LE(chooseBeatLevel(128.0, 1.9, 2.0), 64.0 + 1e-9);
+    EXPECT_NEAR(chooseBeatLevel(128.0, 1.9, 8.0), 128.0, 1e-9);
+    BeatLevelConfig off;
+    off.onsetOctaves = 0.0;
+    EXPECT_NEAR(chooseBeatLevel(128.0, 1.9, 2.0, off), 128.0, 1e-9);
+}
+
+TEST(BeatLevel, OnsetDensityCountsThePeaksOfAnEnvelope) {
+    // An envelope at 86 values/s: 5 onsets/s (decaying bumps) over a noisy
+    // floor, 60 s. Tolerance 3 %: the peak test must neither miss bumps nor
+    // count the floor's wiggles.
+    const double rate = 86.0;
+    std::vector<float> env(static_cast<std::size_t>(60 * rate));
+    std::uint32_t seed = 7;
+    for (std::size_t i = 0; i < env.size(); ++i) {
+        seed = seed * 1664525u + 1013904223u;
+        env[i] = 0.05f * static_cast<float>(seed >> 8) / 16777216.0f;
+    }
+    for (double t = 0.1; t < 59.9; t += 0.2) {
+        const auto k = static_cast<std::size_t>(t * rate);
+        for (std::size_t j = 0; j < 4; ++j) env[k + j] += static_cast<float>(1.0 / (1.0 + j));
+    }
+    EXPECT_NEAR(onsetDensity(env, rate), 5.0, 0.15);
+    EXPECT_EQ(onsetDensity({}, rate), 0.0);
+    // Silence has no onsets.
+    EXPECT_EQ(onsetDensity(std::vector<float>(1000, 0.0f), rate), 0.0);
+}
+
 }  // namespace
 }  // namespace swarmpaint::music

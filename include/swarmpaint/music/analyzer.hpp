@@ -32,6 +32,11 @@ struct BeatLevelConfig {
     double rhythmOctaves = 1.0;       // how far it may stray, octaves
     double trackerBonus = 0.3;        // log-score for keeping the tracker's own level
     double ternaryPenalty = 0.0;      // log-score against x3 and x1/3 (>= 1000: never)
+    // Surface rhythm: a beat holds a few notes (the tatum, the fastest
+    // regular note value, is a subdivision of it), so the level where the
+    // music has about this many onsets per beat is preferred...
+    double onsetsPerBeat = 3.0;
+    double onsetOctaves = 0.5;        // ... within this many octaves (0: not used)
 };
 
 struct AnalysisOptions {
@@ -100,6 +105,9 @@ struct MusicFeatures {
     // value k at the end of hop k); empty for MIDI.
     std::vector<float> onsetEnvelope;
     double onsetRate = 0.0;                // Hz
+    // Note onsets per second (chords count once); 0 = not known, analyseFeatures
+    // then counts the peaks of onsetEnvelope (onsetDensity).
+    double onsetsPerSecond = 0.0;
     bool symbolic = false;                 // from MIDI: exact notes, exact bass
 };
 
@@ -138,8 +146,15 @@ Analysis analyseMidi(const MidiFile& midi, const AnalysisOptions& options = {});
 // The metrical level: aubio's tracker often locks onto 2-4x the beat on slow
 // music. Picks the multiple or division of `trackedBpm` (x 1/4, 1/3, 1/2, 1,
 // 2, 3) most plausible as the beat, given the median time between chord
-// changes (harmony moves once or twice a bar, rarely faster than the beat).
-double chooseBeatLevel(double trackedBpm, double medianChordSeconds, const BeatLevelConfig& config = {});
+// changes (harmony moves once or twice a bar, rarely faster than the beat)
+// and the note onsets per second (a beat holds a few notes; 0 = not known).
+double chooseBeatLevel(double trackedBpm, double medianChordSeconds, double onsetsPerSecond = 0.0,
+                       const BeatLevelConfig& config = {});
+// Onsets per second in an onset envelope (`rate` values per second): its
+// local maxima (within +-35 ms) over twice the mean of the second around
+// them. Measured on the dev renders against their MIDI: the median piece
+// gets 0.98 of its true onsets (10-90 %: 0.85-1.32).
+double onsetDensity(std::span<const float> envelope, double rate);
 
 // The segments as a .lab file (start end label, seconds, Harte labels).
 std::string toLab(const Analysis& analysis);
