@@ -137,9 +137,9 @@ double chooseBeatLevel(double trackedBpm, double medianChordSeconds, double onse
             const double o2 = std::log2(beatsPerChord / c.beatsPerChord);
             score += -0.5 * o2 * o2 / (c.rhythmOctaves * c.rhythmOctaves);
         }
-        // Surface rhythm: a few notes to the beat.
+        // Surface rhythm: not fewer than a couple of notes to the beat.
         if (onsetsPerSecond > 0.0 && c.onsetOctaves > 0.0) {
-            const double o3 = std::log2(onsetsPerSecond * 60.0 / bpm / c.onsetsPerBeat);
+            const double o3 = std::min(0.0, std::log2(onsetsPerSecond * 60.0 / bpm / c.onsetsPerBeat));
             score += -0.5 * o3 * o3 / (c.onsetOctaves * c.onsetOctaves);
         }
         // aubio's own level is right more often than not on fast music.

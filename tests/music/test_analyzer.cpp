@@ -234,6 +234,9 @@ TEST(BeatLevel, TheSurfaceRhythmTellsATatumFromABeat) {
     EXPECT_NEAR(chooseBeatLevel(128.0, 1.9), 128.0, 1e-9);
     EXPECT_LE(chooseBeatLevel(128.0, 1.9, 2.0), 64.0 + 1e-9);
     EXPECT_NEAR(chooseBeatLevel(128.0, 1.9, 8.0), 128.0, 1e-9);
+    // A prelude in running sixteenths at 66 (4.4 onsets a second, a chord a
+    // bar): four notes to its beat is not too many, so it is not doubled.
+    EXPECT_NEAR(chooseBeatLevel(66.0, 3.6, 4.4), 66.0, 1e-9);
     BeatLevelConfig off;
     off.onsetOctaves = 0.0;
     EXPECT_NEAR(chooseBeatLevel(128.0, 1.9, 2.0, off), 128.0, 1e-9);
@@ -252,7 +255,7 @@ TEST(BeatLevel, OnsetDensityCountsThePeaksOfAnEnvelope) {
     }
     for (double t = 0.1; t < 59.9; t += 0.2) {
         const auto k = static_cast<std::size_t>(t * rate);
-        for (std::size_t j = 0; j < 4; ++j) env[k + j] += static_cast<float>(1.0 / (1.0 + j));
+        for (std::size_t j = 0; j < 4; ++j) env[k + j] += static_cast<float>(1.0 / (1.0 + static_cast<double>(j)));
     }
     EXPECT_NEAR(onsetDensity(env, rate), 5.0, 0.15);
     EXPECT_EQ(onsetDensity({}, rate), 0.0);

@@ -32,11 +32,12 @@ struct BeatLevelConfig {
     double rhythmOctaves = 1.0;       // how far it may stray, octaves
     double trackerBonus = 0.3;        // log-score for keeping the tracker's own level
     double ternaryPenalty = 0.0;      // log-score against x3 and x1/3 (>= 1000: never)
-    // Surface rhythm: a beat holds a few notes (the tatum, the fastest
-    // regular note value, is a subdivision of it), so the level where the
-    // music has about this many onsets per beat is preferred...
-    double onsetsPerBeat = 3.0;
-    double onsetOctaves = 0.5;        // ... within this many octaves (0: not used)
+    // Surface rhythm: a beat holds at least a couple of notes (the tatum,
+    // the fastest regular note value, is a subdivision of it), so levels
+    // with fewer onsets per beat than this are penalised; more is fine (a
+    // prelude in running sixteenths has four to its beat, a minuet two)...
+    double onsetsPerBeat = 2.0;
+    double onsetOctaves = 0.2;        // ... by a log-normal flank this many octaves wide (0: not used)
 };
 
 struct AnalysisOptions {
