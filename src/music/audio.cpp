@@ -1,7 +1,7 @@
 #include "swarmpaint/music/audio.hpp"
-#include "swarmpaint/core/quiet_stderr.hpp"
 
 #include "swarmpaint/core/error.hpp"
+#include "swarmpaint/core/quiet_stderr.hpp"
 #include "swarmpaint/music/audio_stream.hpp"
 
 #include <aubio/aubio.h>

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace swarmpaint::music {
 namespace {
@@ -57,8 +58,7 @@ void StreamingAnalyzer::finish() {
     update(true);
 }
 
-void StreamingAnalyzer::decide(const AnalysedSegment& segment) {
-    AnalysedSegment s = segment;
+void StreamingAnalyzer::decide(AnalysedSegment s) {
     s.start = std::max(s.start, m_decidedUntil);
     if (s.end <= s.start + 1e-9) return;
     m_decided.push_back(s);
@@ -75,14 +75,12 @@ void StreamingAnalyzer::update(bool final) {
     m_state.key = a.globalKey;
     if (a.tempoBpm > 0.0) m_state.tempoBpm = a.tempoBpm;
     const double horizon = final ? now : now - m_config.lagSeconds;
-    for (const auto& seg : a.segments) {
-        AnalysedSegment s = seg;
+    for (AnalysedSegment s : a.segments) {
         s.start += offset;
         s.end = std::min(s.end + offset, horizon);
         // The window's first moments lack context (and their beginning
-        // was decided by an earlier window): only what is new counts.
-        if (s.end <= m_decidedUntil + 1e-9) continue;
-        decide(s);
+        // was decided by an earlier window): decide keeps only what is new.
+        decide(std::move(s));
     }
 }
 

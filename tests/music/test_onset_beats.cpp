@@ -89,12 +89,21 @@ TEST(OnsetBeats, TooFewOnsetsGiveNoBeats) {
     EXPECT_TRUE(trackBeatsFromOnsets({}, 0.0).beats.empty());
 }
 
-MidiFile notesAt(const std::vector<std::pair<double, double>>& onsets) {
+// A file with one tempo (us per quarter) lasting `duration` s, its notes
+// sorted by start as parseMidi leaves them.
+MidiFile midiOf(std::vector<MidiNote> notes, double usPerQuarter, double duration) {
     MidiFile m;
-    m.tempos.push_back({0.0, 0, 500000.0});   // 120 BPM
-    for (const auto& [t, w] : onsets) m.notes.push_back({t, t + 0.2, 60, static_cast<int>(40 + 80 * w), 0, 0});
-    m.duration = onsets.back().first + 1.0;
+    m.tempos.push_back({0.0, 0, usPerQuarter});
+    std::sort(notes.begin(), notes.end(), [](const MidiNote& a, const MidiNote& b) { return a.start < b.start; });
+    m.notes = std::move(notes);
+    m.duration = duration;
     return m;
+}
+
+MidiFile notesAt(const std::vector<std::pair<double, double>>& onsets) {
+    std::vector<MidiNote> notes;
+    for (const auto& [t, w] : onsets) notes.push_back({t, t + 0.2, 60, static_cast<int>(40 + 80 * w), 0, 0});
+    return midiOf(std::move(notes), 500000.0, onsets.back().first + 1.0);   // 120 BPM
 }
 
 TEST(OnsetBeats, TempoMapCheckTellsAScoreFromAPerformance) {
@@ -109,23 +118,20 @@ TEST(OnsetBeats, TempoMapCheckTellsAScoreFromAPerformance) {
 // A score at 120 quarters per minute: in 6/8 (quarter + eighth, then three
 // eighths, per dotted-quarter pair) and in 2/4 (eighths and sixteenths).
 MidiFile scoreOnGrid(bool compound) {
-    MidiFile m;
-    m.tempos.push_back({0.0, 0, 500000.0});
+    std::vector<MidiNote> notes;
     double q = 0.0;   // quarters
     for (int bar = 0; bar < 32; ++bar) {
         const std::vector<double> rhythm = compound ? std::vector<double>{1.0, 0.5, 0.5, 0.5, 0.5}
                                                     : std::vector<double>{0.5, 0.5, 0.25, 0.25, 0.5};
         for (double d : rhythm) {
-            m.notes.push_back({q * 0.5, (q + d) * 0.5, 60 + bar % 5, 80, 0, 0});
+            notes.push_back({q * 0.5, (q + d) * 0.5, 60 + bar % 5, 80, 0, 0});
             if (q == std::floor(q / (compound ? 1.5 : 1.0)) * (compound ? 1.5 : 1.0)) {
-                m.notes.push_back({q * 0.5, (q + d) * 0.5, 48, 80, 0, 0});   // bass on each beat
+                notes.push_back({q * 0.5, (q + d) * 0.5, 48, 80, 0, 0});   // bass on each beat
             }
             q += d;
         }
     }
-    std::sort(m.notes.begin(), m.notes.end(), [](const MidiNote& a, const MidiNote& b) { return a.start < b.start; });
-    m.duration = q * 0.5;
-    return m;
+    return midiOf(std::move(notes), 500000.0, q * 0.5);
 }
 
 TEST(OnsetBeats, CompoundMetreGivesTheDottedQuarterBeat) {
@@ -140,17 +146,15 @@ TEST(OnsetBeats, ScoresWithFineFiguresStillFitTheirTempoMap) {
     // A slow movement at 40 quarters per minute: 32nds, sextuplets and a
     // grace note a 64th before some beats. Half of the onsets are off the
     // sixteenth and triplet-eighth grid, but all lie on 15 places of the beat.
-    MidiFile m;
-    m.tempos.push_back({0.0, 0, 1.5e6});   // 40 quarters per minute
-    const double s = 1.5;                  // s per quarter
+    std::vector<MidiNote> notes;
+    const double s = 1.5;   // s per quarter
     for (int beat = 0; beat < 40; ++beat) {
         const std::vector<double> figure = beat % 2 == 0 ? std::vector<double>{0, 0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875}
                                                          : std::vector<double>{0, 1.0 / 6, 2.0 / 6, 3.0 / 6, 4.0 / 6, 5.0 / 6};
-        for (double q : figure) m.notes.push_back({(beat + q) * s, (beat + q + 0.1) * s, 72, 70, 0, 0});
-        if (beat % 4 == 0 && beat > 0) m.notes.push_back({(beat - 1.0 / 16) * s, beat * s, 74, 60, 0, 0});
+        for (double q : figure) notes.push_back({(beat + q) * s, (beat + q + 0.1) * s, 72, 70, 0, 0});
+        if (beat % 4 == 0 && beat > 0) notes.push_back({(beat - 1.0 / 16) * s, beat * s, 74, 60, 0, 0});
     }
-    std::sort(m.notes.begin(), m.notes.end(), [](const MidiNote& a, const MidiNote& b) { return a.start < b.start; });
-    m.duration = 41 * s;
+    const MidiFile m = midiOf(std::move(notes), 1.5e6, 41 * s);   // 40 quarters per minute
     EXPECT_TRUE(tempoMapFitsOnsets(m));
     EXPECT_NEAR(analyseMidi(m).tempoBpm, 40.0, 1e-6);
 }
@@ -175,25 +179,19 @@ TEST(OnsetBeats, TheTimeSignatureNamesTheBeat) {
 TEST(OnsetBeats, ThreeFourIsNotCompoundNorAreTriplets) {
     // 3/4: a bass note on each bar, quarters above; its strength recurs after
     // a dotted half (the bar) but not after a dotted quarter.
-    MidiFile waltz;
-    waltz.tempos.push_back({0.0, 0, 500000.0});
+    std::vector<MidiNote> waltz;
     for (int bar = 0; bar < 24; ++bar) {
-        waltz.notes.push_back({bar * 1.5, bar * 1.5 + 1.5, 43, 80, 0, 0});
-        for (int q = 0; q < 3; ++q) waltz.notes.push_back({bar * 1.5 + q * 0.5, bar * 1.5 + q * 0.5 + 0.4, 67 + q, 70, 0, 0});
+        waltz.push_back({bar * 1.5, bar * 1.5 + 1.5, 43, 80, 0, 0});
+        for (int q = 0; q < 3; ++q) waltz.push_back({bar * 1.5 + q * 0.5, bar * 1.5 + q * 0.5 + 0.4, 67 + q, 70, 0, 0});
     }
-    std::sort(waltz.notes.begin(), waltz.notes.end(), [](const MidiNote& a, const MidiNote& b) { return a.start < b.start; });
-    waltz.duration = 36.0;
-    EXPECT_FALSE(looksCompound(waltz));
+    EXPECT_FALSE(looksCompound(midiOf(std::move(waltz), 500000.0, 36.0)));
     // 2/4 in running triplets with the bass on each quarter.
-    MidiFile triplets;
-    triplets.tempos.push_back({0.0, 0, 500000.0});
+    std::vector<MidiNote> triplets;
     for (int beat = 0; beat < 64; ++beat) {
-        triplets.notes.push_back({beat * 0.5, beat * 0.5 + 0.5, 48, 80, 0, 0});
-        for (int k = 0; k < 3; ++k) triplets.notes.push_back({beat * 0.5 + k / 6.0, beat * 0.5 + (k + 1) / 6.0, 72 + k, 70, 0, 0});
+        triplets.push_back({beat * 0.5, beat * 0.5 + 0.5, 48, 80, 0, 0});
+        for (int k = 0; k < 3; ++k) triplets.push_back({beat * 0.5 + k / 6.0, beat * 0.5 + (k + 1) / 6.0, 72 + k, 70, 0, 0});
     }
-    std::sort(triplets.notes.begin(), triplets.notes.end(), [](const MidiNote& a, const MidiNote& b) { return a.start < b.start; });
-    triplets.duration = 32.0;
-    EXPECT_FALSE(looksCompound(triplets));
+    EXPECT_FALSE(looksCompound(midiOf(std::move(triplets), 500000.0, 32.0)));
 }
 
 TEST(OnsetBeats, PerformanceMidiGetsItsTempoFromTheOnsets) {

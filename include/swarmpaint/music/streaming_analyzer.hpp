@@ -62,7 +62,8 @@ private:
     void update(bool final);
     // Drops what is older than the window (only before an update).
     void trimWindow();
-    void decide(const AnalysedSegment& segment);
+    // Appends the part of `s` after what is already decided, if any.
+    void decide(AnalysedSegment s);
 
     StreamingConfig m_config;
     std::vector<float> m_window;         // the last windowSeconds of samples
