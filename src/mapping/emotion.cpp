@@ -83,21 +83,6 @@ std::optional<std::array<Petal, 2>> dyadPetals(Emotion emotion) {
     return kDyads[static_cast<std::size_t>(indexOf(emotion) - kPetalEmotionCount)];
 }
 
-std::string_view petalName(Petal petal) {
-    constexpr std::array<std::string_view, kPetalCount> names = {"joy",     "trust",   "fear",  "surprise",
-                                                                 "sadness", "disgust", "anger", "anticipation"};
-    return names[static_cast<std::size_t>(petal)];
-}
-
-std::string_view intensityName(Intensity intensity) {
-    switch (intensity) {
-        case Intensity::Intense: return "intense";
-        case Intensity::Basic: return "basic";
-        case Intensity::Mild: return "mild";
-    }
-    return "basic";
-}
-
 std::span<const Emotion> emotionsOf(music::HarmonicFunction function) {
     switch (function) {
         case F::None: return {};

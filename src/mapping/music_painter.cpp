@@ -65,39 +65,39 @@ void MusicPainter::holdCentre(const Vec2& centre, bool untilChordChange) {
 
 void MusicPainter::releaseCentre() {
     if (!m_held) return;
-    // Glide back from where the user left the densities.
+    // Glide back from where the user left the densities; the colours go on
+    // with their own cross-fade.
     m_from = *m_held;
-    m_changeTime = m_time;
+    m_glideStart = m_time;
     m_held.reset();
 }
 
 void MusicPainter::reset() {
     m_next = 0;
     m_time = 0.0;
-    m_changeTime = 0.0;
+    m_changeTime = m_glideStart = 0.0;
     const Vec2 middle = 0.5 * (m_canvas.min + m_canvas.max);
     m_from = m_to = middle;
     m_fromTerms.clear();
     m_toTerms.clear();
-    m_started = false;
     m_state = PainterState{};
-    m_state.centre = m_state.target = middle;
+    m_state.centre = middle;
 }
 
-double MusicPainter::progress(double time) const {
+double MusicPainter::progress(double time, double since) const {
     if (m_settings.transitionSeconds <= 0.0) return 1.0;
-    return smoothstep((time - m_changeTime) / m_settings.transitionSeconds);
+    return smoothstep((time - since) / m_settings.transitionSeconds);
 }
 
 Vec2 MusicPainter::centreAt(double time) const {
     if (m_held) return *m_held;
-    return m_from + progress(time) * (m_to - m_from);
+    return m_from + progress(time, m_glideStart) * (m_to - m_from);
 }
 
 void MusicPainter::begin(const music::AnalysedSegment& event) {
     const double t = event.start;
     // Freeze what shows at the change into the fading-out set.
-    const double s = progress(t);
+    const double s = progress(t, m_changeTime);
     m_scratch.clear();
     for (const Term& term : m_fromTerms) m_scratch.push_back({term.emotion, term.weight * (1.0 - s), term.slot});
     for (const Term& term : m_toTerms) m_scratch.push_back({term.emotion, term.weight * s, term.slot});
@@ -121,38 +121,30 @@ void MusicPainter::begin(const music::AnalysedSegment& event) {
     for (std::size_t i = 0; i < emotions.size(); ++i) {
         m_toTerms.push_back({emotions[i], 1.0, offset + 2.0 * std::numbers::pi * static_cast<double>(i) / n});
     }
-    m_changeTime = t;
-    m_started = true;
+    m_changeTime = m_glideStart = t;
     m_state.chord = event;
     m_state.emotions.assign(emotions.begin(), emotions.end());
 }
 
 void MusicPainter::update(double time) {
-    if (time < m_time) {
-        const auto held = m_held;
-        const bool until = m_holdUntilChange;
-        reset();
-        m_held = held;
-        m_holdUntilChange = until;
-    }
+    if (time < m_time) reset();   // the user's hand stays where it is
     m_time = time;
     while (m_next < m_events.size() && m_events[m_next].start <= time) begin(m_events[m_next++]);
     m_state.time = time;
     m_state.centre = centreAt(time);
-    m_state.target = m_held ? *m_held : m_to;
-    m_state.transition = m_held ? 1.0 : progress(time);
+    m_state.transition = m_held ? 1.0 : progress(time, m_changeTime);
     m_state.tempoBpm = tempoAt(time);
     m_state.centreHeld = m_held.has_value();
 }
 
 void MusicPainter::densities(coverage::DensityField& out) const {
     for (auto& pigment : out) pigment.terms.clear();
-    if (!m_started) return;
+    if (!m_state.chord) return;   // nothing painted before the first chord
     const double width = m_canvas.width();
     const double sigma = m_settings.sigma * width;
     const double orbit = m_settings.orbitRadius * width;
     const double turn = m_settings.orbitRadPerSecond * m_time;
-    const double s = progress(m_time);
+    const double s = progress(m_time, m_changeTime);
     const Vec2 centre = centreAt(m_time);
     // Weights are peak heights, as the authors' unnormalised Gaussians (peak
     // 1): the total mass K of a normalised Gaussian with that peak is

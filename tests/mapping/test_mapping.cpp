@@ -376,6 +376,29 @@ TEST(MusicPainter, TheUsersHandHoldsTheCentre) {
     EXPECT_LT((painter.state().centre - aPlace).norm(), 1e-9);
 }
 
+TEST(MusicPainter, LettingGoMovesTheCentreNotTheColours) {
+    // Held during the cross-fade into A:min (from 8 s), let go at 8.5 s: the
+    // densities keep their colours and weights at that moment and only start
+    // gliding from the hand (the colours must not fade in again from G7's).
+    MusicPainter painter(MappingSettings{}, bundledPalette(), kCanvas);
+    painter.setMusic(progression());
+    painter.update(7.0);
+    painter.holdCentre(Vec2(3.0, 4.0), false);
+    painter.update(8.5);
+    coverage::DensityField held, released;
+    painter.densities(held);
+    painter.releaseCentre();
+    painter.update(8.5);
+    painter.densities(released);
+    for (std::size_t p = 0; p < held.size(); ++p) {
+        ASSERT_EQ(held[p].terms.size(), released[p].terms.size());
+        for (std::size_t k = 0; k < held[p].terms.size(); ++k) {
+            EXPECT_EQ(held[p].terms[k].weight, released[p].terms[k].weight);
+            EXPECT_LT((held[p].terms[k].mean - released[p].terms[k].mean).norm(), 1e-12);
+        }
+    }
+}
+
 TEST(MusicPainter, SeekingBackReplaysTheSameState) {
     MusicPainter painter(MappingSettings{}, bundledPalette(), kCanvas);
     painter.setMusic(progression());

@@ -50,8 +50,6 @@ Petal petalOf(Emotion emotion);
 Intensity intensityOf(Emotion emotion);
 // The two petals a dyad blends (love = joy + trust); nullopt for petal emotions.
 std::optional<std::array<Petal, 2>> dyadPetals(Emotion emotion);
-std::string_view petalName(Petal petal);
-std::string_view intensityName(Intensity intensity);
 
 // Table II: the emotions of a harmonic function, in the table's order.
 // HarmonicFunction::None has none (the painter keeps the previous densities).

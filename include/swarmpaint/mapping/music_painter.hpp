@@ -31,7 +31,6 @@ struct PainterState {
     std::optional<music::AnalysedSegment> chord;    // the chord being painted (none before the first)
     std::vector<Emotion> emotions;                  // its emotions (Table II)
     Vec2 centre = Vec2::Zero();                     // where the densities are now, metres
-    Vec2 target = Vec2::Zero();                     // where they are going, metres
     double transition = 1.0;                        // 0 at a chord change .. 1 when arrived
     double tempoBpm = 0.0;
     bool centreHeld = false;                        // the user holds the centre
@@ -76,7 +75,8 @@ private:
     };
     void reset();
     void begin(const music::AnalysedSegment& event);
-    double progress(double time) const;
+    // 0..1 through a transition that began at `since` (smoothstep).
+    double progress(double time, double since) const;
     Vec2 centreAt(double time) const;
 
     MappingSettings m_settings;
@@ -90,7 +90,8 @@ private:
     // Playback state.
     std::size_t m_next = 0;             // the next event to begin
     double m_time = 0.0;
-    double m_changeTime = 0.0;          // when the current transition began, s
+    double m_changeTime = 0.0;          // when the colours' cross-fade began (the last chord change), s
+    double m_glideStart = 0.0;          // when the centre's glide began (that change, or letting go), s
     Vec2 m_from = Vec2::Zero();
     Vec2 m_to = Vec2::Zero();
     std::vector<Term> m_fromTerms;      // fading out
@@ -98,7 +99,6 @@ private:
     std::vector<Term> m_scratch;
     std::optional<Vec2> m_held;
     bool m_holdUntilChange = false;
-    bool m_started = false;
     PainterState m_state;
 };
 
