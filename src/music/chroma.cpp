@@ -33,7 +33,6 @@ constexpr int kPartialSpreadBins = 3;
 constexpr double kMidiDecaySeconds = 1.5;  // a mid-register piano tone loses ~6 dB in its first second or so
 constexpr double kMidiEnvelopeFloor = 0.25; // held notes (organ, strings, the pedal) stay present
 
-double pitchToHz(double pitch) { return kReferenceHz * std::exp2((pitch - kReferencePitch) / 12.0); }
 double hzToPitch(double hz) { return kReferencePitch + 12.0 * std::log2(hz / kReferenceHz); }
 
 int pitchClass(int pitch) { return ((pitch % 12) + 12) % 12; }
@@ -150,6 +149,8 @@ void validate(const ChromaConfig& c) {
 }
 
 }  // namespace
+
+double pitchToHz(double pitch) { return kReferenceHz * std::exp2((pitch - kReferencePitch) / 12.0); }
 
 struct ChromaExtractor::Impl {
     ChromaConfig cfg;

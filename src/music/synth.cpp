@@ -1,6 +1,7 @@
 #include "swarmpaint/music/synth.hpp"
 
 #include "swarmpaint/core/error.hpp"
+#include "swarmpaint/music/chroma.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -36,7 +37,7 @@ std::vector<float> synthesize(const MidiFile& piece, const SynthOptions& o,
     const double attack = 0.004 * rate;   // samples
     std::size_t done = 0;
     for (const auto& note : piece.notes) {
-        const double f0 = 440.0 * std::pow(2.0, (note.pitch - 69) / 12.0);
+        const double f0 = pitchToHz(note.pitch);
         const double loud = std::pow(note.velocity / 127.0, 1.5);
         // Lower notes ring longer; each octave up shortens the decay by ~30 %.
         const double tau = o.decaySeconds * std::pow(2.0, -(note.pitch - 60) / 24.0);

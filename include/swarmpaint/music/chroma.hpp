@@ -49,6 +49,9 @@ namespace swarmpaint::music {
 
 struct MidiFile;
 
+// Equal-tempered frequency of a (fractional) MIDI pitch, A4 = 69 = 440 Hz.
+double pitchToHz(double pitch);
+
 enum class ChromaNormalisation {
     None,  // raw weighted activations (scale follows the whitened spectrum)
     Max,   // strongest pitch class = 1: the shape independent of loudness and note count
