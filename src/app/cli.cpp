@@ -1,6 +1,7 @@
 #include "swarmpaint/app/cli.hpp"
 
 #include "commands.hpp"
+#include "swarmpaint/app/music_run.hpp"
 #include "swarmpaint/core/error.hpp"
 #include "swarmpaint/core/version.hpp"
 
@@ -264,34 +265,44 @@ bool walkArguments(const std::vector<std::string>& args, const std::string& comm
     return true;
 }
 
+// The options simulate, render and gallery share; false when `w` holds another one.
+bool takeScenarioOption(ArgWalker& w, ScenarioOverrides& o) {
+    const std::string& arg = w.arg();
+    if (arg == "--setup") {
+        o.setup = w.value();
+    } else if (arg == "--seconds") {
+        const double s = parseDouble(arg, w.value());
+        if (s <= 0.0) usageError("--seconds: must be > 0");
+        o.seconds = s;
+    } else if (arg == "--L") {
+        const double L = parseDouble(arg, w.value());
+        if (L <= 0.0) usageError("--L: must be > 0 metres");
+        o.L = L;
+    } else if (arg == "--width") {
+        const double width = parseDouble(arg, w.value());
+        if (width < 0.0) usageError("--width: must be >= 0");
+        o.trailWidth = width;
+    } else if (arg == "--light") {
+        o.light = true;
+    } else if (arg == "--size") {
+        o.widthPx = static_cast<int>(parseInteger(arg, w.value(), 16, 8192));
+    } else if (arg == "--seed") {
+        o.seed = parseInteger(arg, w.value(), 0, 9007199254740992LL);
+    } else {
+        return false;
+    }
+    return true;
+}
+
 int simulateCommand(const std::vector<std::string>& args) {
     SimulateOptions o;
     std::vector<std::string> positional;
     const bool go = walkArguments(args, "simulate", kSimulateUsage, positional, [&](ArgWalker& w) {
         const std::string& arg = w.arg();
         auto take = [&] { return w.value(); };
-        if (arg == "--out" || arg == "-o") {
+        if (takeScenarioOption(w, o.scenario)) {
+        } else if (arg == "--out" || arg == "-o") {
             o.out = take();
-        } else if (arg == "--seconds") {
-            const double s = parseDouble(arg, take());
-            if (s <= 0.0) usageError("--seconds: must be > 0");
-            o.seconds = s;
-        } else if (arg == "--setup") {
-            o.setup = take();
-        } else if (arg == "--L") {
-            const double L = parseDouble(arg, take());
-            if (L <= 0.0) usageError("--L: must be > 0 metres");
-            o.L = L;
-        } else if (arg == "--width") {
-            const double width = parseDouble(arg, take());
-            if (width < 0.0) usageError("--width: must be >= 0");
-            o.trailWidth = width;
-        } else if (arg == "--light") {
-            o.light = true;
-        } else if (arg == "--size") {
-            o.widthPx = static_cast<int>(parseInteger(arg, take(), 16, 8192));
-        } else if (arg == "--seed") {
-            o.seed = parseInteger(arg, take(), 0, 9007199254740992LL);
         } else if (arg == "--trace") {
             o.trace = take();
         } else if (arg == "--trace-every") {
@@ -341,32 +352,13 @@ int analyzeCommand(const std::vector<std::string>& args) {
 // The options render and gallery share; false when `w` holds another one.
 bool takePaintOption(ArgWalker& w, MusicPaintOptions& o) {
     const std::string& arg = w.arg();
-    if (arg == "--setup") {
-        o.setup = w.value();
-    } else if (arg == "--seconds") {
-        const double s = parseDouble(arg, w.value());
-        if (s <= 0.0) usageError("--seconds: must be > 0");
-        o.seconds = s;
-    } else if (arg == "--L") {
-        const double L = parseDouble(arg, w.value());
-        if (L <= 0.0) usageError("--L: must be > 0 metres");
-        o.L = L;
-    } else if (arg == "--width") {
-        const double width = parseDouble(arg, w.value());
-        if (width < 0.0) usageError("--width: must be >= 0");
-        o.trailWidth = width;
+    if (takeScenarioOption(w, o.scenario)) {
     } else if (arg == "--paint-rate") {
         const double rate = parseDouble(arg, w.value());
         if (rate < 0.0 || rate > 100.0) usageError("--paint-rate: must be between 0 and 100 per second");
         o.paintRate = rate;
-    } else if (arg == "--light") {
-        o.light = true;
-    } else if (arg == "--size") {
-        o.widthPx = static_cast<int>(parseInteger(arg, w.value(), 16, 8192));
     } else if (arg == "--random-layout") {
         o.randomLayout = true;
-    } else if (arg == "--seed") {
-        o.seed = parseInteger(arg, w.value(), 0, 9007199254740992LL);
     } else if (arg == "--mapping") {
         o.mappingFile = w.value();
     } else if (arg == "--via-audio") {
@@ -523,8 +515,7 @@ std::optional<std::string> optionalSingle(const std::vector<std::string>& positi
 void sortFileArgument(const std::optional<std::string>& file, std::optional<std::string>& scenario,
                       std::optional<std::string>& music, const std::string& command) {
     if (!file) return;
-    const bool json = file->size() >= 5 && file->compare(file->size() - 5, 5, ".json") == 0;
-    if (json) {
+    if (isScenarioFile(*file)) {
         scenario = file;
     } else if (music) {
         usageError(command + ": '" + *file + "' is not a scenario (.json) and --music is given too");
@@ -575,12 +566,10 @@ int guiCommand(const std::vector<std::string>& args) {
 int screenshotCommand(const std::vector<std::string>& args) {
     ScreenshotOptions o;
     std::vector<std::string> positional;
-    bool haveOut = false;
     const bool go = walkArguments(args, "screenshot", kScreenshotUsage, positional, [&](ArgWalker& w) {
         const std::string& arg = w.arg();
         if (arg == "--out" || arg == "-o") {
             o.out = w.value();
-            haveOut = true;
         } else if (arg == "--setup") {
             o.setup = w.value();
         } else if (arg == "--seconds") {
@@ -599,7 +588,7 @@ int screenshotCommand(const std::vector<std::string>& args) {
         return true;
     });
     if (!go) return kExitOk;
-    if (!haveOut || o.out.empty()) usageError("screenshot: --out FILE is required (see 'swarmpaint help screenshot')");
+    if (o.out.empty()) usageError("screenshot: --out FILE is required (see 'swarmpaint help screenshot')");
     sortFileArgument(optionalSingle(positional, "screenshot"), o.scenarioPath, o.music, "screenshot");
     return runScreenshot(o);
 }

@@ -11,20 +11,25 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 namespace swarmpaint::app {
 
+void applyOverrides(sim::Scenario& s, const ScenarioOverrides& o, const sim::RobotSetup* setup) {
+    if (o.seed) s.seed = static_cast<std::uint64_t>(*o.seed);
+    if (o.widthPx) s.canvasWidthPx = *o.widthPx;
+    if (o.light) s.mode = canvas::Mode::Light;
+    if (setup) sim::applySetup(s, *setup);
+    if (o.L) s.L = *o.L;
+    if (o.trailWidth) s.trailWidth = *o.trailWidth;
+    if (o.seconds) s.duration = *o.seconds;
+}
+
 int runSimulate(const SimulateOptions& o) {
     sim::Scenario scenario = sim::loadScenario(o.scenarioPath);
-    // Options override the file; the order matters: seed and size before the
-    // setup (a random layout uses the seed), L and w after it (a setup brings its own).
-    if (o.seed) scenario.seed = static_cast<std::uint64_t>(*o.seed);
-    if (o.widthPx) scenario.canvasWidthPx = *o.widthPx;
-    if (o.light) scenario.mode = canvas::Mode::Light;
-    if (o.setup) sim::applySetup(scenario, sim::loadSetupArgument(*o.setup));
-    if (o.L) scenario.L = *o.L;
-    if (o.trailWidth) scenario.trailWidth = *o.trailWidth;
-    if (o.seconds) scenario.duration = *o.seconds;
+    // Options override the file.
+    const auto setup = o.scenario.setup ? std::optional(sim::loadSetupArgument(*o.scenario.setup)) : std::nullopt;
+    applyOverrides(scenario, o.scenario, setup ? &*setup : nullptr);
     sim::validate(scenario);
 
     const std::string out = o.out ? *o.out : scenario.name + ".png";

@@ -6,20 +6,35 @@
 #include <string>
 #include <vector>
 
+namespace swarmpaint::sim {
+struct RobotSetup;
+struct Scenario;
+}  // namespace swarmpaint::sim
+
 namespace swarmpaint::app {
 
-struct SimulateOptions {
-    std::string scenarioPath;
+// What simulate, render and gallery may change in the scenario they paint.
+struct ScenarioOverrides {
     std::optional<std::string> setup;       // number or file
     std::optional<double> seconds;
-    std::optional<std::string> out;
-    std::optional<std::string> trace;
-    int traceEvery = 1;
     bool light = false;
     std::optional<int> widthPx;
     std::optional<long long> seed;
-    std::optional<double> L;
+    std::optional<double> L;                // with music: the user's L, which tempo scales
     std::optional<double> trailWidth;
+};
+
+// Applies the overrides and `setup` (the robots; nullptr: keep the
+// scenario's) in the order that matters: seed and size before the setup (a
+// random layout uses the seed), L and w after it (a setup brings its own).
+void applyOverrides(sim::Scenario& scenario, const ScenarioOverrides& overrides, const sim::RobotSetup* setup);
+
+struct SimulateOptions {
+    std::string scenarioPath;
+    ScenarioOverrides scenario;
+    std::optional<std::string> out;
+    std::optional<std::string> trace;
+    int traceEvery = 1;
     bool quiet = false;
 };
 
@@ -56,14 +71,8 @@ namespace swarmpaint::app {
 // Shared by render and gallery: the music and how to paint it.
 struct MusicPaintOptions {
     std::string musicPath;
-    std::optional<std::string> setup;       // number or file; default kDefaultSetup
-    std::optional<double> seconds;          // default: the whole piece
-    bool light = false;
-    std::optional<int> widthPx;
-    std::optional<long long> seed;
+    ScenarioOverrides scenario;             // setup default kDefaultSetup, seconds default the whole piece
     bool randomLayout = false;
-    std::optional<double> L;                // the user's L, which tempo scales
-    std::optional<double> trailWidth;
     std::optional<double> paintRate;        // optical density per second under the brush
     std::optional<std::string> mappingFile;
     bool online = false;

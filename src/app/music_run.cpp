@@ -21,6 +21,8 @@ bool looksLikeMidi(const std::string& path) {
     return in.gcount() == 4 && std::string(magic, 4) == "MThd";
 }
 
+bool isScenarioFile(const std::string& path) { return path.ends_with(".json"); }
+
 LoadedMusic loadMusic(const std::string& path, const MusicLoadOptions& options,
                       const std::function<void(double, const char*)>& progress) {
     std::error_code ec;

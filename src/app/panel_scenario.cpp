@@ -2,6 +2,8 @@
 // and the recent ones. (Music files join here when the analysis is wired in.)
 #include "panels.hpp"
 
+#include "swarmpaint/app/music_run.hpp"
+
 #include <imgui_stdlib.h>
 
 namespace swarmpaint::app {
@@ -11,8 +13,7 @@ void drawScenarioPanel(PanelContext& ctx) {
     // Drops are opened whether or not the section is open.
     // Scenarios are JSON; anything else is taken for music.
     for (const auto& path : s.dropped) {
-        const bool json = path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
-        ctx.push({.kind = json ? Command::Kind::OpenScenario : Command::Kind::OpenAudio, .text = path});
+        ctx.push({.kind = isScenarioFile(path) ? Command::Kind::OpenScenario : Command::Kind::OpenAudio, .text = path});
     }
     s.dropped.clear();
     if (!ImGui::CollapsingHeader("Scenario")) return;
@@ -24,8 +25,7 @@ void drawScenarioPanel(PanelContext& ctx) {
         ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 60.0f);
         if (ImGui::BeginCombo("recent", s.recent.front().c_str())) {
             for (const auto& r : s.recent) {
-                const bool json = r.size() >= 5 && r.compare(r.size() - 5, 5, ".json") == 0;
-                if (ImGui::Selectable(r.c_str())) ctx.push({.kind = json ? Command::Kind::OpenScenario : Command::Kind::OpenAudio, .text = r});
+                if (ImGui::Selectable(r.c_str())) ctx.push({.kind = isScenarioFile(r) ? Command::Kind::OpenScenario : Command::Kind::OpenAudio, .text = r});
             }
             ImGui::EndCombo();
         }

@@ -7,8 +7,6 @@
 #include "swarmpaint/core/error.hpp"
 #include "swarmpaint/mapping/palette.hpp"
 #include "swarmpaint/music/audio.hpp"
-#include "swarmpaint/music/midi_file.hpp"
-#include "swarmpaint/music/synth.hpp"
 #include "swarmpaint/sim/assets.hpp"
 #include "swarmpaint/sim/trace.hpp"
 
@@ -50,29 +48,31 @@ LoadedMusic loadWithProgress(const MusicPaintOptions& o) {
 // The scenario of a music painting: the default 20 m canvas, the setup's
 // robots on the authors' starting line (or at random), no keyframes (the
 // music gives the densities).
-sim::Scenario musicScenario(const MusicPaintOptions& o, const LoadedMusic& m, const std::string& setupArg) {
+sim::Scenario musicScenario(const MusicPaintOptions& o, const LoadedMusic& m, const sim::RobotSetup& setup) {
     sim::Scenario s;
     s.name = std::filesystem::path(m.path).stem().string();
     s.description = "painted from " + m.title;
     s.sourceFile = m.path;
-    if (o.seed) s.seed = static_cast<std::uint64_t>(*o.seed);
-    if (o.widthPx) s.canvasWidthPx = *o.widthPx;
-    if (o.light) s.mode = canvas::Mode::Light;
     s.layout = o.randomLayout ? sim::Layout::Random : sim::Layout::Line;
-    sim::applySetup(s, sim::loadSetupArgument(setupArg));
-    if (o.L) s.L = *o.L;
-    if (o.trailWidth) s.trailWidth = *o.trailWidth;
+    applyOverrides(s, o.scenario, &setup);
     if (o.paintRate) s.paintRate = *o.paintRate;
-    s.duration = o.seconds ? *o.seconds : m.analysis.duration;
+    if (!o.scenario.seconds) s.duration = m.analysis.duration;
     sim::validate(s);
     return s;
 }
 
-mapping::MusicPainter makePainter(const MusicPaintOptions& o, const LoadedMusic& m, const sim::Scenario& s) {
-    const mapping::MappingSettings settings =
-        o.mappingFile ? mapping::loadMappingSettings(*o.mappingFile) : mapping::MappingSettings{};
-    mapping::MusicPainter painter(settings, bundledPalette(),
-                                  s.canvas);
+// The setup of a music painting (o.scenario.setup or kDefaultSetup).
+sim::RobotSetup paintSetup(const MusicPaintOptions& o) {
+    return sim::loadSetupArgument(o.scenario.setup ? *o.scenario.setup : std::to_string(kDefaultSetup));
+}
+
+mapping::MappingSettings paintSettings(const MusicPaintOptions& o) {
+    return o.mappingFile ? mapping::loadMappingSettings(*o.mappingFile) : mapping::MappingSettings{};
+}
+
+// The painter of a music painting; it depends on the canvas, not the robots.
+mapping::MusicPainter makePainter(const mapping::MappingSettings& settings, const LoadedMusic& m, const sim::Scenario& s) {
+    mapping::MusicPainter painter(settings, bundledPalette(), s.canvas);
     painter.setMusic(m.analysis);
     return painter;
 }
@@ -137,10 +137,9 @@ private:
 }  // namespace
 
 int runRender(const RenderOptions& o) {
-    const std::string setupArg = o.paint.setup ? *o.paint.setup : std::to_string(kDefaultSetup);
     // Check everything cheap before the long analysis.
-    if (o.paint.mappingFile) mapping::loadMappingSettings(*o.paint.mappingFile);
-    sim::loadSetupArgument(setupArg);
+    const mapping::MappingSettings settings = paintSettings(o.paint);
+    const sim::RobotSetup setup = paintSetup(o.paint);
     const std::string out =
         o.out ? *o.out : std::filesystem::path(o.paint.musicPath).stem().string() + ".png";
     requireFolderOf(out);
@@ -152,8 +151,8 @@ int runRender(const RenderOptions& o) {
 
     const auto start = Clock::now();
     const LoadedMusic music = loadWithProgress(o.paint);
-    const sim::Scenario scenario = musicScenario(o.paint, music, setupArg);
-    MusicRun run(scenario, makePainter(o.paint, music, scenario));
+    const sim::Scenario scenario = musicScenario(o.paint, music, setup);
+    MusicRun run(scenario, makePainter(settings, music, scenario));
     const auto analysed = Clock::now();
 
     std::unique_ptr<sim::TraceWriter> trace;
@@ -201,29 +200,29 @@ int runRender(const RenderOptions& o) {
 }
 
 int runGallery(const GalleryOptions& o) {
-    std::vector<int> setups = o.setups;
-    if (setups.empty()) {
-        for (int n = 1; n <= 13; ++n) setups.push_back(n);
+    std::vector<int> numbers = o.setups;
+    if (numbers.empty()) {
+        for (int n = 1; n <= 13; ++n) numbers.push_back(n);
     }
-    for (const int n : setups) sim::loadSetup(n);   // fail early on a bad number
-    if (o.paint.mappingFile) mapping::loadMappingSettings(*o.paint.mappingFile);
+    std::vector<sim::RobotSetup> setups;
+    for (const int n : numbers) setups.push_back(sim::loadSetup(n));   // fail early on a bad number
+    const mapping::MappingSettings settings = paintSettings(o.paint);
     requireFolderOf(o.out);
 
     const LoadedMusic music = loadWithProgress(o.paint);
     MusicPaintOptions paint = o.paint;
-    paint.widthPx = o.tilePx;
+    paint.scenario.widthPx = o.tilePx;
     std::vector<canvas::Image8> tiles;
     std::vector<std::string> labels;
-    double total = 0.0;
-    {
-        const sim::Scenario probe = musicScenario(paint, music, std::to_string(setups[0]));
-        total = probe.duration * static_cast<double>(setups.size());
-    }
-    ProgressBar bar("painting", total, !o.paint.quiet);
+    std::vector<sim::Scenario> scenarios;
+    for (const auto& setup : setups) scenarios.push_back(musicScenario(paint, music, setup));
+    // The robots differ, the canvas (all the painter depends on) does not.
+    const mapping::MusicPainter painter = makePainter(settings, music, scenarios.front());
+    ProgressBar bar("painting", scenarios.front().duration * static_cast<double>(scenarios.size()), !o.paint.quiet);
     double done = 0.0;
-    for (const int n : setups) {
-        const sim::Scenario scenario = musicScenario(paint, music, std::to_string(n));
-        MusicRun run(scenario, makePainter(paint, music, scenario));
+    for (std::size_t i = 0; i < scenarios.size(); ++i) {
+        const sim::Scenario& scenario = scenarios[i];
+        MusicRun run(scenario, painter);
         const auto steps = static_cast<long long>(std::ceil(scenario.duration / scenario.dt - 1e-9));
         for (long long k = 0; k < steps; ++k) {
             run.step();
@@ -232,8 +231,8 @@ int runGallery(const GalleryOptions& o) {
         done += run.time();
         tiles.push_back(run.simulation().canvas().toImage());
         char label[96];
-        std::snprintf(label, sizeof label, "Setup %d: N=%zu L=%g w=%g", n, scenario.robots.size(),
-                      o.paint.L ? *o.paint.L : sim::loadSetup(n).L, scenario.trailWidth);
+        std::snprintf(label, sizeof label, "Setup %d: N=%zu L=%g w=%g", numbers[i], scenario.robots.size(), scenario.L,
+                      scenario.trailWidth);
         labels.emplace_back(label);
     }
     bar.finish();
@@ -267,10 +266,11 @@ int runSynth(const SynthCommandOptions& o) {
         if (!std::filesystem::exists(o.midiPath, ec)) throw InputError(o.midiPath, "", "no such file");
         throw InputError(o.midiPath, "", "not a MIDI file (no MThd header)");
     }
-    const music::MidiFile midi = music::readMidiFile(o.midiPath);
-    if (midi.notes.empty()) throw InputError(o.midiPath, "", "the MIDI file has no notes");
     ProgressBar bar("synthesising", 1.0, !o.quiet);
-    const auto audio = music::synthesize(midi, {}, [&](double f) { bar.update(f); });
+    const std::vector<float> audio =
+        loadMusic(o.midiPath, {.viaAudio = true, .keepAudio = true, .analyse = false},
+                  [&](double f, const char*) { bar.update(f); })
+            .audio;
     bar.finish();
     music::writeWav(o.out, audio, music::kAnalysisRate);
     std::printf("wrote %s (%.1f s, mono, %.0f Hz)\n", std::filesystem::absolute(o.out).c_str(),

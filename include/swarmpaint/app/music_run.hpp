@@ -31,6 +31,10 @@ struct MusicLoadOptions {
                                        // analysis then holds just the duration
 };
 
+// True for a scenario file (a name ending in .json); the app takes any other
+// file it is given to open for music.
+bool isScenarioFile(const std::string& path);
+
 // Reads an audio or MIDI file (MIDI recognised by its MThd header) and
 // analyses it. progress(fraction, stage) for a bar. Throws InputError.
 LoadedMusic loadMusic(const std::string& path, const MusicLoadOptions& options,
