@@ -593,6 +593,38 @@ int screenshotCommand(const std::vector<std::string>& args) {
     return runScreenshot(o);
 }
 
+const char* const kSetupsUsage = "Usage: swarmpaint setups\n\nLists the paper's Table I setups.\n";
+
+int setupsCommand(const std::vector<std::string>& args) {
+    if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
+        std::fputs(kSetupsUsage, stdout);
+        return kExitOk;
+    }
+    if (!args.empty()) usageError("setups: takes no arguments");
+    return runListSetups();
+}
+
+struct CommandEntry {
+    const char* name;
+    const char* usage;
+    int (*run)(const std::vector<std::string>& args);
+};
+
+const CommandEntry kCommands[] = {
+    {"simulate", kSimulateUsage, simulateCommand}, {"analyze", kAnalyzeUsage, analyzeCommand},
+    {"gui", kGuiUsage, guiCommand},                {"screenshot", kScreenshotUsage, screenshotCommand},
+    {"render", kRenderUsage, renderCommand},       {"gallery", kGalleryUsage, galleryCommand},
+    {"synth", kSynthUsage, synthCommand},          {"wheel", kWheelUsage, wheelCommand},
+    {"setups", kSetupsUsage, setupsCommand},
+};
+
+const CommandEntry* findCommand(const std::string& name) {
+    for (const CommandEntry& c : kCommands) {
+        if (name == c.name) return &c;
+    }
+    return nullptr;
+}
+
 int dispatch(const std::vector<std::string>& args) {
     if (args.empty()) {
         std::fputs(kUsage, stderr);
@@ -609,35 +641,16 @@ int dispatch(const std::vector<std::string>& args) {
         return kExitOk;
     }
     if (cmd == "help") {
-        if (rest.empty()) std::fputs(kUsage, stdout);
-        else if (rest[0] == "simulate") std::fputs(kSimulateUsage, stdout);
-        else if (rest[0] == "analyze") std::fputs(kAnalyzeUsage, stdout);
-        else if (rest[0] == "gui") std::fputs(kGuiUsage, stdout);
-        else if (rest[0] == "screenshot") std::fputs(kScreenshotUsage, stdout);
-        else if (rest[0] == "render") std::fputs(kRenderUsage, stdout);
-        else if (rest[0] == "gallery") std::fputs(kGalleryUsage, stdout);
-        else if (rest[0] == "synth") std::fputs(kSynthUsage, stdout);
-        else if (rest[0] == "wheel") std::fputs(kWheelUsage, stdout);
-        else if (rest[0] == "setups") std::puts("Usage: swarmpaint setups\n\nLists the paper's Table I setups.");
-        else usageError("help: no command '" + rest[0] + "'");
+        if (rest.empty()) {
+            std::fputs(kUsage, stdout);
+        } else if (const CommandEntry* c = findCommand(rest[0])) {
+            std::fputs(c->usage, stdout);
+        } else {
+            usageError("help: no command '" + rest[0] + "'");
+        }
         return kExitOk;
     }
-    if (cmd == "simulate") return simulateCommand(rest);
-    if (cmd == "analyze" || cmd == "analyse") return analyzeCommand(rest);
-    if (cmd == "gui") return guiCommand(rest);
-    if (cmd == "screenshot") return screenshotCommand(rest);
-    if (cmd == "render") return renderCommand(rest);
-    if (cmd == "gallery") return galleryCommand(rest);
-    if (cmd == "synth") return synthCommand(rest);
-    if (cmd == "wheel") return wheelCommand(rest);
-    if (cmd == "setups") {
-        if (!rest.empty() && (rest[0] == "--help" || rest[0] == "-h")) {
-            std::puts("Usage: swarmpaint setups\n\nLists the paper's Table I setups.");
-            return kExitOk;
-        }
-        if (!rest.empty()) usageError("setups: takes no arguments");
-        return runListSetups();
-    }
+    if (const CommandEntry* c = findCommand(cmd == "analyse" ? "analyze" : cmd)) return c->run(rest);
     usageError("unknown command '" + cmd + "' (see 'swarmpaint --help')");
 }
 
