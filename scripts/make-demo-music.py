@@ -116,24 +116,19 @@ def bwv846():
 
 # --------------------------------------------------------- our own pieces
 # Chords as (beats, bass, upper voices); each bar's chord is played as a
-# bass note plus a broken or block figure.
+# bass note plus eighths going up and down over the chord.
 
 
-def chordal(progression, beats_per_bar, figure, velocity):
+def chordal(progression, velocity):
     notes = []
     t = 0
     for beats, bass, upper in progression:
         length = beats * TPQ
         ups = [pitch(n) for n in upper.split()]
         notes.append((t, length, pitch(bass), velocity + 6))
-        if figure == "block":
-            for p in ups:
-                notes.append((t, length, p, velocity))
-        else:  # broken: eighths up and down over the chord
-            steps = beats * 2
-            order = ups + ups[-2:0:-1]
-            for k in range(steps):
-                notes.append((t + k * TPQ // 2, TPQ // 2, order[k % len(order)], velocity - (4 if k % 2 else 0)))
+        order = ups + ups[-2:0:-1]
+        for k in range(beats * 2):
+            notes.append((t + k * TPQ // 2, TPQ // 2, order[k % len(order)], velocity - (4 if k % 2 else 0)))
         t += length
     return notes
 
@@ -168,9 +163,9 @@ def main():
     notes, tempos = bwv846()
     write_midi(os.path.join(out, "bach-prelude-c-major-bwv846.mid"), notes, tempos, 4, 4, 0, False,
                "J. S. Bach: Prelude in C major, BWV 846")
-    write_midi(os.path.join(out, "lament-a-minor.mid"), chordal(LAMENT, 3, "broken", 58), [(0, 52.0)], 3, 4, 0,
+    write_midi(os.path.join(out, "lament-a-minor.mid"), chordal(LAMENT, 58), [(0, 52.0)], 3, 4, 0,
                True, "swarmpaint: Lament in A minor")
-    write_midi(os.path.join(out, "dance-d-major.mid"), chordal(DANCE + DANCE, 2, "broken", 74), [(0, 152.0)], 2, 4, 2,
+    write_midi(os.path.join(out, "dance-d-major.mid"), chordal(DANCE + DANCE, 74), [(0, 152.0)], 2, 4, 2,
                False, "swarmpaint: Dance in D major")
     for f in sorted(os.listdir(out)):
         if f.endswith(".mid"):
