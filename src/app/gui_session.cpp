@@ -10,14 +10,18 @@
 
 namespace swarmpaint::app {
 
-coverage::DensityField centredAt(const coverage::DensityField& field, const Vec2& centre) {
-    coverage::DensityField out = field;
+void centreAt(coverage::DensityField& field, const Vec2& centre) {
     const auto now = coverage::massCentre(field);
-    if (!now) return out;
+    if (!now) return;
     const Vec2 shift = centre - *now;
-    for (auto& density : out) {
+    for (auto& density : field) {
         for (auto& g : density.terms) g.mean += shift;
     }
+}
+
+coverage::DensityField centredAt(const coverage::DensityField& field, const Vec2& centre) {
+    coverage::DensityField out = field;
+    centreAt(out, centre);
     return out;
 }
 
@@ -231,7 +235,7 @@ void GuiSession::stepOnce() {
         if (!m_pressed && !m_painter->state().centreHeld) m_centre.reset();
     } else if (m_centre || m_sim->externalDensities()) {
         m_scenario.densitiesAt(m_sim->time(), m_field);
-        if (m_centre) m_field = centredAt(m_field, *m_centre);
+        if (m_centre) centreAt(m_field, *m_centre);
         m_sim->setDensities(m_field);
     }
     m_sim->step();

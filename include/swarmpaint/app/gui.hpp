@@ -144,7 +144,10 @@ struct Command {
     std::vector<PigmentSet> equipment{};
 };
 
-// The field moved rigidly so its mass centre sits at `centre`.
+// Moves the field rigidly so its mass centre sits at `centre` (in place: the
+// session does it every step while a centre is held).
+void centreAt(coverage::DensityField& field, const Vec2& centre);
+// The same on a copy.
 coverage::DensityField centredAt(const coverage::DensityField& field, const Vec2& centre);
 
 class GuiSession {
