@@ -72,10 +72,10 @@ void drawOverlays(ImDrawList& list, const CanvasPlacement& placement, const sim:
             for (std::size_t c = 0; c < partition.size(); ++c) {
                 const auto& cell = partition.cell(c);
                 if (cell.size() < 3) continue;
-                std::vector<ImVec2> points;
-                points.reserve(cell.size());
-                for (const auto& v : cell) points.push_back(placement.toScreen(v));
-                list.AddPolyline(points.data(), static_cast<int>(points.size()), pigmentColour(j, 200), ImDrawFlags_Closed, 1.5f);
+                // The draw list's own path buffer: no allocation per cell and frame.
+                list.PathClear();
+                for (const auto& v : cell) list.PathLineTo(placement.toScreen(v));
+                list.PathStroke(pigmentColour(j, 200), ImDrawFlags_Closed, 1.5f);
             }
         }
     }
