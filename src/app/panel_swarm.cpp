@@ -81,8 +81,7 @@ void drawSwarmPanel(PanelContext& ctx) {
     if (ImGui::InputInt("N robots", &n)) resizeSwarm(swarm, n);
     ctx.record("N");
 
-    const SwarmState live = swarmOf(ctx.session.sim());
-    const bool pending = live.equipment != swarm.equipment;
+    const bool pending = ctx.session.sim().equipment() != swarm.equipment;
     ImGui::SameLine();
     ImGui::BeginDisabled(!pending);
     if (ImGui::Button("Apply swarm")) {
