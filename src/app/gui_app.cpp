@@ -190,10 +190,9 @@ void GuiApp::kioskFrame(double wallSeconds) {
     if (m_kioskShown >= m_kiosk->showSeconds) kioskNext();
 }
 
-void GuiApp::drawKioskCaption(const ImVec2& display) {
+void GuiApp::drawKioskCaption() {
     const MusicUiState& m = m_state.music;
     // Top left: clear of the canvas's own pointer label at the bottom.
-    (void)display;
     ImGui::SetNextWindowPos(ImVec2(12.0f, 12.0f), ImGuiCond_Always);
     ImGui::SetNextWindowBgAlpha(0.55f);
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
@@ -357,7 +356,7 @@ void GuiApp::frame(double wallSeconds, const FrameStats& stats) {
         layout.cond = ImGuiCond_Always;
         layout.bareCanvas = true;
         drawCanvasPanel(ctx, layout, images);
-        drawKioskCaption(ImGui::GetIO().DisplaySize);
+        drawKioskCaption();
     } else {
         drawCanvasPanel(ctx, layout, images);
         drawControls(ctx, layout);

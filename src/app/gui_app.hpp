@@ -94,7 +94,7 @@ private:
     void finishFrame();
     void kioskFrame(double wallSeconds);
     void kioskNext();
-    void drawKioskCaption(const ImVec2& display);
+    void drawKioskCaption();
     std::optional<KioskOptions> m_kiosk;
     std::size_t m_kioskIndex = 0;      // the piece playing or loading
     int m_kioskPaintings = 0;          // paintings saved so far

@@ -67,7 +67,7 @@ CanvasTexture::~CanvasTexture() {
 
 void CanvasTexture::uploadAll(const canvas::Canvas& canvas) {
     m_converter.reset(canvas);
-    m_lastUpload = m_converter.convert(canvas, {0, 0, m_converter.width(), m_converter.height()});
+    m_converter.convert(canvas, {0, 0, m_converter.width(), m_converter.height()});
     gl::bindForUpload(m_texture);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, m_converter.width(), m_converter.height(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
                  m_converter.rgba().data());
@@ -78,12 +78,11 @@ void CanvasTexture::uploadRects(const canvas::Canvas& canvas, std::span<const ca
         uploadAll(canvas);
         return;
     }
-    m_lastUpload = 0;
     glBindTexture(GL_TEXTURE_2D, m_texture);
     for (const auto& rect : rects) {
         const canvas::PixelRect r = m_converter.clip(rect);
         if (r.empty()) continue;
-        m_lastUpload += m_converter.convert(canvas, r);
+        m_converter.convert(canvas, r);
         upload(r);
     }
     // Leave the unpack state as the ImGui backend expects it.

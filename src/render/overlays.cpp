@@ -19,8 +19,6 @@ Vec2 CanvasPlacement::toMetres(const ImVec2& s) const {
     return {area.min.x() + u * area.width(), area.max.y() - v * area.height()};
 }
 
-bool CanvasPlacement::contains(const ImVec2& s) const { return s.x >= min.x && s.x < max.x && s.y >= min.y && s.y < max.y; }
-
 float CanvasPlacement::pixelsPerMetre() const { return (max.x - min.x) / static_cast<float>(area.width()); }
 
 ImU32 pigmentColour(int pigment, int alpha) {

@@ -157,7 +157,6 @@ public:
 
     const sim::Simulation& sim() const { return *m_sim; }
     const sim::Scenario& scenario() const { return m_scenario; }
-    HoldMode holdMode() const { return m_hold; }
     void setHoldMode(HoldMode mode) { m_hold = mode; }
 
     // Applies one command; returns a notice for the status line (may be empty).

@@ -54,15 +54,12 @@ public:
     unsigned id() const { return m_texture; }
     int width() const { return m_converter.width(); }
     int height() const { return m_converter.height(); }
-    // Pixels converted and uploaded by the last call (for tests and the status panel).
-    std::size_t lastUploadPixels() const { return m_lastUpload; }
 
 private:
     void upload(const canvas::PixelRect& rect);
 
     CanvasConverter m_converter;
     unsigned m_texture = 0;
-    std::size_t m_lastUpload = 0;
 };
 
 // Adds texture `texture` as an opaque image to `list`: blending is switched

@@ -24,7 +24,6 @@ struct CanvasPlacement {
 
     ImVec2 toScreen(const Vec2& metres) const;
     Vec2 toMetres(const ImVec2& screen) const;
-    bool contains(const ImVec2& screen) const;
     float pixelsPerMetre() const;
 };
 
