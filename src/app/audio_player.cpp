@@ -13,7 +13,6 @@ namespace swarmpaint::app {
 
 struct AudioPlayer::Device {
     RtAudio audio;
-    unsigned channels = 2;
     unsigned rate = 44100;
     bool open = false;
 };
@@ -43,22 +42,23 @@ AudioPlayer::AudioPlayer(bool useDevice) {
             m_device.reset();
             return;
         }
-        m_output = Output::Device;
     } catch (const std::exception& e) {
         m_notice = std::string("no sound (") + e.what() + "): playing silently";
         m_device.reset();
     }
 }
 
-AudioPlayer::~AudioPlayer() {
-    if (m_device && m_device->open) {
-        try {
-            if (m_device->audio.isStreamRunning()) m_device->audio.stopStream();
-            m_device->audio.closeStream();
-        } catch (const std::exception&) {
-            // Shutting down: nothing left to tell.
-        }
+AudioPlayer::~AudioPlayer() { closeStream(); }
+
+void AudioPlayer::closeStream() {
+    if (!m_device || !m_device->open) return;
+    try {
+        if (m_device->audio.isStreamRunning()) m_device->audio.stopStream();
+        m_device->audio.closeStream();
+    } catch (const std::exception&) {
+        // Closing (shutting down or loading anew): nothing useful to tell.
     }
+    m_device->open = false;
 }
 
 int AudioPlayer::fill(float* out, unsigned frames, unsigned channels) {
@@ -81,19 +81,12 @@ int AudioPlayer::fill(float* out, unsigned frames, unsigned channels) {
 
 void AudioPlayer::load(std::vector<float> mono, double rate) {
     pause();
-    if (m_device && m_device->open) {
-        try {
-            if (m_device->audio.isStreamRunning()) m_device->audio.stopStream();
-            m_device->audio.closeStream();
-        } catch (const std::exception&) {
-        }
-        m_device->open = false;
-    }
+    closeStream();
     m_samples = std::move(mono);
     m_rate = rate > 0.0 ? rate : 44100.0;
     m_frame.store(0);
     m_silentBase = 0.0;
-    if (m_output != Output::Device) return;
+    if (!m_device) return;
     const QuietStderr quiet;
     try {
         RtAudio::StreamParameters params;
@@ -106,14 +99,13 @@ void AudioPlayer::load(std::vector<float> mono, double rate) {
         m_device->open = true;
     } catch (const std::exception& e) {
         m_notice = std::string("cannot open the sound card (") + e.what() + "): playing silently";
-        m_output = Output::Silent;
         m_device.reset();
     }
 }
 
 void AudioPlayer::play() {
     if (m_playing.load()) return;
-    if (m_output == Output::Silent) {
+    if (output() == Output::Silent) {
         m_silentStart = std::chrono::steady_clock::now();
     }
     m_playing.store(true);
@@ -121,7 +113,7 @@ void AudioPlayer::play() {
 
 void AudioPlayer::pause() {
     if (!m_playing.load()) return;
-    if (m_output == Output::Silent) m_silentBase = position();
+    if (output() == Output::Silent) m_silentBase = position();
     m_playing.store(false);
 }
 
@@ -133,7 +125,7 @@ void AudioPlayer::seek(double seconds) {
 }
 
 double AudioPlayer::position() const {
-    if (m_output == Output::Device) return std::min(duration(), static_cast<double>(m_frame.load()) / m_rate);
+    if (output() == Output::Device) return std::min(duration(), static_cast<double>(m_frame.load()) / m_rate);
     if (!m_playing.load()) return m_silentBase;
     const double run = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_silentStart).count();
     return std::min(duration(), m_silentBase + run);

@@ -42,7 +42,7 @@ public:
     double position() const;
     double duration() const;
     bool finished() const { return position() >= duration(); }
-    Output output() const { return m_output; }
+    Output output() const { return m_device ? Output::Device : Output::Silent; }
     // Why there is no sound, when there is none ("no audio output device").
     const std::string& notice() const { return m_notice; }
     // Output gain, 0..1 (applied in the callback).
@@ -59,9 +59,9 @@ public:
 
 private:
     struct Device;
-    void startSilentClock();
-    std::unique_ptr<Device> m_device;
-    Output m_output = Output::Silent;
+    // Stops and closes the sound card's stream, if one is open.
+    void closeStream();
+    std::unique_ptr<Device> m_device;    // set while the sound card is used
     std::string m_notice;
     std::vector<float> m_samples;
     double m_rate = 44100.0;
