@@ -296,7 +296,6 @@ void GuiApp::syncFromSession() {
         m_generation = m_session.generation();
         m_heatmapStep = -1;
     }
-    m_session.setHoldMode(m_state.view.hold);
 }
 
 void GuiApp::updateTextures() {
@@ -393,7 +392,8 @@ void GuiApp::finishFrame() {
         m_commands.push_back({.kind = Command::Kind::SetPaused, .flag = m_state.painting.paused});
     }
 
-    // The hold mode may have changed in the panel: set it before the release is applied.
+    // The hold mode may have changed in the panel: set it before the release is applied
+    // (the one place it is handed over: nothing earlier in a frame reads it).
     m_session.setHoldMode(m_state.view.hold);
     for (const Command& c : m_commands) {
         if (applyMusicCommand(c)) continue;
