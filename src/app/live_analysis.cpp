@@ -6,9 +6,9 @@
 
 namespace swarmpaint::app {
 
-LiveAnalysis::LiveAnalysis(double startSeconds, music::StreamingConfig config)
+LiveAnalysis::LiveAnalysis()
     // Eight seconds of slack: the analysis may fall that far behind before samples drop.
-    : m_start(startSeconds), m_ring(static_cast<std::size_t>(8.0 * music::kAnalysisRate)), m_analyzer(std::move(config)) {
+    : m_ring(static_cast<std::size_t>(8.0 * music::kAnalysisRate)) {
     m_thread = std::thread([this] { run(); });
 }
 
@@ -32,17 +32,8 @@ void LiveAnalysis::run() {
         received += n;
         auto fresh = m_analyzer.takeNew();
         std::lock_guard lock(m_mutex);
-        for (auto& s : fresh) {
-            s.start += m_start;
-            s.end += m_start;
-            m_decided.push_back(std::move(s));
-        }
+        for (auto& s : fresh) m_decided.push_back(std::move(s));
         m_state = m_analyzer.state();
-        m_state.time += m_start;
-        if (m_state.chord) {
-            m_state.chord->start += m_start;
-            m_state.chord->end += m_start;
-        }
     }
 }
 

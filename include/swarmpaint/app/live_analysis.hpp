@@ -20,9 +20,8 @@ namespace swarmpaint::app {
 
 class LiveAnalysis {
 public:
-    // `startSeconds`: the stream's time of its first sample (segments are
-    // reported on that clock).
-    explicit LiveAnalysis(double startSeconds = 0.0, music::StreamingConfig config = {});
+    // Segments are reported on the stream's clock: 0 s at its first sample.
+    LiveAnalysis();
     ~LiveAnalysis();   // stops and joins the analysis thread
     LiveAnalysis(const LiveAnalysis&) = delete;
     LiveAnalysis& operator=(const LiveAnalysis&) = delete;
@@ -38,7 +37,6 @@ public:
 private:
     void run();
 
-    double m_start;
     SpscRing<float> m_ring;
     music::StreamingAnalyzer m_analyzer;   // the analysis thread's only
     std::atomic<bool> m_stop{false};
