@@ -2,6 +2,7 @@
 
 #include "gui_app.hpp"
 #include "swarmpaint/app/audio_player.hpp"
+#include "swarmpaint/app/music_loader.hpp"
 #include "swarmpaint/app/music_run.hpp"
 #include "swarmpaint/render/imgui_renderer.hpp"
 #include "swarmpaint/render/offscreen_context.hpp"
@@ -77,10 +78,8 @@ void HeadlessUi::frame(double wallSeconds, const InjectedInput& input, const Fra
 
 void HeadlessUi::openMusic(const std::string& path) {
     m_impl->makeCurrent();
-    MusicLoadOptions options;
-    options.keepAudio = true;
-    options.viaAudio = true;   // MIDI through the synth, as the window does
-    m_impl->app->state().message = m_impl->app->installMusic(loadMusic(path, options));
+    // Loaded as the window's loader loads (MIDI through the synth), but now.
+    m_impl->app->state().message = m_impl->app->installMusic(loadMusic(path, playbackOptions()));
     m_impl->app->player()->pause();
     m_impl->app->player()->seek(0.0);
 }

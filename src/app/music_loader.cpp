@@ -4,6 +4,12 @@
 
 namespace swarmpaint::app {
 
+MusicLoadOptions playbackOptions(MusicLoadOptions options) {
+    options.keepAudio = true;
+    options.viaAudio = true;   // MIDI plays through the synth
+    return options;
+}
+
 MusicLoader::~MusicLoader() {
     if (m_thread.joinable()) m_thread.join();
 }
@@ -20,9 +26,7 @@ bool MusicLoader::start(const std::string& path, MusicLoadOptions options) {
     }
     m_progress.store(0.0);
     m_busy.store(true);
-    options.keepAudio = true;
-    options.viaAudio = true;   // MIDI plays through the synth
-    m_thread = std::thread([this, path, options] {
+    m_thread = std::thread([this, path, options = playbackOptions(options)] {
         try {
             LoadedMusic m = loadMusic(path, options, [this](double f, const char* stage) {
                 {

@@ -14,6 +14,10 @@
 
 namespace swarmpaint::app {
 
+// `options` as a window loads music: the samples kept for playback and MIDI
+// played through the synth (MusicLoader forces these; HeadlessUi loads so too).
+MusicLoadOptions playbackOptions(MusicLoadOptions options = {});
+
 class MusicLoader {
 public:
     MusicLoader() = default;
@@ -21,7 +25,8 @@ public:
     MusicLoader(const MusicLoader&) = delete;
     MusicLoader& operator=(const MusicLoader&) = delete;
 
-    // Starts loading `path`; false (and nothing started) while another load runs.
+    // Starts loading `path` with playbackOptions(options); false (and nothing
+    // started) while another load runs.
     bool start(const std::string& path, MusicLoadOptions options = {});
     bool busy() const { return m_busy.load(); }
     double progress() const { return m_progress.load(); }   // 0..1 of the current stage
