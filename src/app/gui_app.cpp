@@ -22,7 +22,7 @@ MusicUiState::Segment timelineEntry(const music::AnalysedSegment& seg, const map
     t.end = seg.end;
     t.chord = music::toHarte(seg.chord);
     const auto emotions = mapping::emotionsOf(seg.function);
-    if (!emotions.empty()) t.colour = palette.cmy(emotions.front());
+    if (!emotions.empty()) t.colour = palette.srgb(emotions.front());
     return t;
 }
 
@@ -207,8 +207,8 @@ void GuiApp::drawKioskCaption() {
             ImGui::Text("%s   %s", m.title.c_str(), m.key.c_str());
             ImGui::Text("%s  %s", m.chord.c_str(), m.function.c_str());
             for (const auto& e : m.emotions) {
-                const ImVec4 colour(static_cast<float>(1.0 - e.colour[0]), static_cast<float>(1.0 - e.colour[1]),
-                                    static_cast<float>(1.0 - e.colour[2]), 1.0f);
+                const ImVec4 colour(static_cast<float>(e.colour.r), static_cast<float>(e.colour.g),
+                                    static_cast<float>(e.colour.b), 1.0f);
                 ImGui::ColorButton(e.name.c_str(), colour, ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
                 ImGui::SameLine();
                 ImGui::TextUnformatted(e.name.c_str());
@@ -277,7 +277,7 @@ void GuiApp::syncMusic() {
         EmotionSwatch sw;
         sw.name = std::string(mapping::emotionName(e));
         sw.weight = ps.transition;
-        sw.colour = painter->palette().cmy(e);
+        sw.colour = painter->palette().srgb(e);
         m.emotions.push_back(std::move(sw));
     }
 }

@@ -15,10 +15,10 @@
 namespace swarmpaint::app {
 namespace {
 
-// The paint colour of a palette mix as the eye sees it: sRGB = 1 - CMY.
-ImU32 paletteColour(const Cmy& c) {
-    auto byte = [](double v) { return static_cast<int>(std::lround(255.0 * std::clamp(1.0 - v, 0.0, 1.0))); };
-    return IM_COL32(byte(c[0]), byte(c[1]), byte(c[2]), 255);
+// A palette colour as 8-bit sRGB.
+ImU32 paletteColour(const mapping::Srgb& c) {
+    auto byte = [](double v) { return static_cast<int>(std::lround(255.0 * std::clamp(v, 0.0, 1.0))); };
+    return IM_COL32(byte(c.r), byte(c.g), byte(c.b), 255);
 }
 
 // Three rings of twelve places on the circle of fifths (mapping/chord_wheel.hpp),

@@ -11,6 +11,7 @@
 
 #include "swarmpaint/app/kiosk.hpp"
 #include "swarmpaint/mapping/music_painter.hpp"
+#include "swarmpaint/mapping/palette.hpp"
 #include "swarmpaint/render/overlay_options.hpp"
 #include "swarmpaint/sim/scenario.hpp"
 #include "swarmpaint/sim/simulation.hpp"
@@ -59,7 +60,7 @@ struct ViewState {
 struct EmotionSwatch {
     std::string name;               // Plutchik emotion
     double weight = 0.0;            // 0..1, how far the cross-fade to this chord has come
-    Cmy colour{};                   // its pigment mix
+    mapping::Srgb colour{};         // its palette colour (the pigment mix is its CMY complement)
 };
 struct MusicUiState {
     bool available = false;         // a piece paints (its chord, key, ... are set)
@@ -73,7 +74,7 @@ struct MusicUiState {
     struct Segment {
         double start = 0.0, end = 0.0;   // s
         std::string chord;               // Harte label
-        Cmy colour{};                    // the mix of its function's first emotion
+        mapping::Srgb colour{};          // the palette colour of its function's first emotion
     };
     std::vector<Segment> timeline;  // the piece's chords, for the timeline
     std::optional<music::Chord> currentChord;   // for the chord wheel
