@@ -81,7 +81,7 @@ set_target_properties(swarmpaint_imgui_backends PROPERTIES POSITION_INDEPENDENT_
 
 swarmpaint_add_module(render
     SOURCES render/gl_loader.cpp render/offscreen_context.cpp render/canvas_texture.cpp render/overlays.cpp
-            render/imgui_renderer.cpp
+            render/rgba_texture.cpp render/imgui_renderer.cpp
     PUBLIC_DEPS swarmpaint::sim PkgConfig::IMGUI
     PRIVATE_DEPS swarmpaint_imgui_backends PkgConfig::OSMESA glfw)
 target_include_directories(swarmpaint_render PUBLIC ${SWARMPAINT_IMGUI_INCLUDEDIR}/backends)

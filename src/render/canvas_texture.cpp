@@ -30,6 +30,7 @@ std::uint8_t toByte(float linear, const std::array<std::uint8_t, kLutSize>& tabl
 }  // namespace
 
 void CanvasConverter::reset(const canvas::Canvas& canvas) {
+    if (canvas.spec().widthPx == m_width && canvas.spec().heightPx == m_height) return;
     m_width = canvas.spec().widthPx;
     m_height = canvas.spec().heightPx;
     m_rgba.assign(static_cast<std::size_t>(m_width) * static_cast<std::size_t>(m_height) * 4, 255);
@@ -61,24 +62,18 @@ std::size_t CanvasConverter::convert(const canvas::Canvas& canvas, canvas::Pixel
     return static_cast<std::size_t>(r.x1 - r.x0) * static_cast<std::size_t>(r.y1 - r.y0);
 }
 
-CanvasTexture::~CanvasTexture() {
-    if (m_texture != 0) glDeleteTextures(1, &m_texture);
-}
-
 void CanvasTexture::uploadAll(const canvas::Canvas& canvas) {
     m_converter.reset(canvas);
     m_converter.convert(canvas, {0, 0, m_converter.width(), m_converter.height()});
-    gl::bindForUpload(m_texture);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, m_converter.width(), m_converter.height(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                 m_converter.rgba().data());
+    m_texture.upload(m_converter.width(), m_converter.height(), m_converter.rgba());
 }
 
 void CanvasTexture::uploadRects(const canvas::Canvas& canvas, std::span<const canvas::PixelRect> rects) {
-    if (m_texture == 0 || canvas.spec().widthPx != width() || canvas.spec().heightPx != height()) {
+    if (m_texture.id() == 0 || canvas.spec().widthPx != width() || canvas.spec().heightPx != height()) {
         uploadAll(canvas);
         return;
     }
-    glBindTexture(GL_TEXTURE_2D, m_texture);
+    glBindTexture(GL_TEXTURE_2D, m_texture.id());
     for (const auto& rect : rects) {
         const canvas::PixelRect r = m_converter.clip(rect);
         if (r.empty()) continue;

@@ -1,7 +1,5 @@
 #include "swarmpaint/render/overlays.hpp"
 
-#include "gl_api.hpp"
-
 #include <algorithm>
 #include <cmath>
 
@@ -148,21 +146,6 @@ std::vector<std::uint8_t> heatmapImage(const coverage::DensityField& field, cons
         rgba[4 * i + 3] = static_cast<std::uint8_t>(std::lround(top * 0.6 * 255.0));
     }
     return rgba;
-}
-
-RgbaTexture::~RgbaTexture() {
-    if (m_texture != 0) glDeleteTextures(1, &m_texture);
-}
-
-void RgbaTexture::upload(int width, int height, const std::vector<std::uint8_t>& rgba) {
-    gl::bindForUpload(m_texture);
-    if (width != m_width || height != m_height) {
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-        m_width = width;
-        m_height = height;
-    } else {
-        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-    }
 }
 
 }  // namespace swarmpaint::render

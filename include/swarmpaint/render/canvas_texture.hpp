@@ -5,6 +5,7 @@
 // the whole canvas.
 
 #include "swarmpaint/canvas/canvas.hpp"
+#include "swarmpaint/render/rgba_texture.hpp"
 
 #include <imgui.h>
 
@@ -20,7 +21,8 @@ namespace swarmpaint::render {
 // canvas::linearToSrgb8; PNG files use the exact curve). Exposed for tests.
 class CanvasConverter {
 public:
-    // Sizes the staging image for `canvas`.
+    // Sizes the staging image for `canvas`: opaque white when its size
+    // changes, otherwise left as it is (convert overwrites what it converts).
     void reset(const canvas::Canvas& canvas);
     // Converts the part of `rect` inside the canvas; returns the pixels converted.
     std::size_t convert(const canvas::Canvas& canvas, canvas::PixelRect rect);
@@ -39,19 +41,15 @@ private:
 
 class CanvasTexture {
 public:
-    CanvasTexture() = default;
-    ~CanvasTexture();
-    CanvasTexture(const CanvasTexture&) = delete;
-    CanvasTexture& operator=(const CanvasTexture&) = delete;
-
-    // (Re)creates the texture at the canvas's size and uploads all of it.
+    // Converts and uploads all of the canvas (the texture's storage is
+    // allocated again only when the canvas's size changes).
     void uploadAll(const canvas::Canvas& canvas);
     // Converts and uploads the given rectangles (clipped to the canvas) with
     // one glTexSubImage2D each; falls back to uploadAll before the first upload.
     void uploadRects(const canvas::Canvas& canvas, std::span<const canvas::PixelRect> rects);
 
     // The GL texture name (0 before the first upload), for ImGui::Image.
-    unsigned id() const { return m_texture; }
+    unsigned id() const { return m_texture.id(); }
     int width() const { return m_converter.width(); }
     int height() const { return m_converter.height(); }
 
@@ -59,7 +57,7 @@ private:
     void upload(const canvas::PixelRect& rect);
 
     CanvasConverter m_converter;
-    unsigned m_texture = 0;
+    RgbaTexture m_texture;
 };
 
 // Adds texture `texture` as an opaque image to `list`: blending is switched

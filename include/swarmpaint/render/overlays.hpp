@@ -6,6 +6,7 @@
 
 #include "swarmpaint/coverage/density.hpp"
 #include "swarmpaint/render/overlay_options.hpp"
+#include "swarmpaint/render/rgba_texture.hpp"   // the heat map's texture
 #include "swarmpaint/sim/simulation.hpp"
 
 #include <imgui.h>
@@ -44,21 +45,5 @@ void drawOverlays(ImDrawList& list, const CanvasPlacement& placement, const sim:
 // colour is the weighted mean of the pigment colours, the opacity the largest
 // weight times 0.6. `size` samples a side (4..512).
 std::vector<std::uint8_t> heatmapImage(const coverage::DensityField& field, const Rect& area, int size);
-
-// A plain RGBA8 texture (the heat map).
-class RgbaTexture {
-public:
-    RgbaTexture() = default;
-    ~RgbaTexture();
-    RgbaTexture(const RgbaTexture&) = delete;
-    RgbaTexture& operator=(const RgbaTexture&) = delete;
-    void upload(int width, int height, const std::vector<std::uint8_t>& rgba);
-    unsigned id() const { return m_texture; }
-
-private:
-    unsigned m_texture = 0;
-    int m_width = 0;
-    int m_height = 0;
-};
 
 }  // namespace swarmpaint::render
