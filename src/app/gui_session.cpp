@@ -73,8 +73,6 @@ void GuiSession::rebuild() {
     m_accumulator = 0.0;
     m_musicBase = 0.0;
     m_musicSteps = 0;
-    m_dirty.assign(m_scenario.robots.size(), canvas::PixelRect{});
-    m_fullDirty = true;
     ++m_generation;
 }
 
@@ -117,7 +115,6 @@ std::string GuiSession::apply(const Command& c) {
         return {};
     case Kind::Clear:
         m_sim->clearCanvas();
-        m_fullDirty = true;
         return "canvas cleared";
     case Kind::Save: {
         if (c.text.empty()) return "save: type a file name first";
@@ -239,28 +236,6 @@ void GuiSession::stepOnce() {
         m_sim->setDensities(m_field);
     }
     m_sim->step();
-
-    // The pixels this step may have touched: each robot's segment widened by
-    // the brush radius (at least the canvas's 0.75 px hairline) and a margin.
-    const auto& canvas = m_sim->canvas();
-    const double radius = std::max(0.75, 0.5 * m_sim->scenario().strokeWidthMetres() * canvas.pixelsPerMetre()) + 2.0;
-    const auto& before = m_sim->posesBefore();
-    const auto& after = m_sim->poses();
-    if (m_dirty.size() != after.size()) m_dirty.assign(after.size(), canvas::PixelRect{});
-    for (std::size_t i = 0; i < after.size(); ++i) {
-        const Vec2 a = canvas.toPixels(before[i].position);
-        const Vec2 b = canvas.toPixels(after[i].position);
-        canvas::PixelRect r{static_cast<int>(std::floor(std::min(a.x(), b.x()) - radius)),
-                            static_cast<int>(std::floor(std::min(a.y(), b.y()) - radius)),
-                            static_cast<int>(std::ceil(std::max(a.x(), b.x()) + radius)),
-                            static_cast<int>(std::ceil(std::max(a.y(), b.y()) + radius))};
-        auto& d = m_dirty[i];
-        if (d.empty()) {
-            d = r;
-        } else {
-            d = {std::min(d.x0, r.x0), std::min(d.y0, r.y0), std::max(d.x1, r.x1), std::max(d.y1, r.y1)};
-        }
-    }
 }
 
 int GuiSession::advance(double wallSeconds) { return advanceBy(wallSeconds * m_speed); }
@@ -285,18 +260,18 @@ void GuiSession::runUntil(double seconds) {
 }
 
 std::vector<canvas::PixelRect> GuiSession::takeDirty(bool& full) {
+    // The canvas knows which pixels each robot's brush changed (a new or cleared one: all).
+    full = m_sim->takeCanvasDirty(m_dirty);
     std::vector<canvas::PixelRect> out;
     const auto& spec = m_sim->canvas().spec();
     long long area = 0;
-    for (auto& d : m_dirty) {
+    for (const auto& d : m_dirty) {
         if (d.empty()) continue;
         area += static_cast<long long>(d.x1 - d.x0) * (d.y1 - d.y0);
         out.push_back(d);
-        d = {};
     }
     // Long batches (a screenshot's run-up) cover most of the canvas: one full upload is cheaper.
-    full = m_fullDirty || area > static_cast<long long>(spec.widthPx) * spec.heightPx / 2;
-    m_fullDirty = false;
+    full = full || area > static_cast<long long>(spec.widthPx) * spec.heightPx / 2;
     if (full) out.clear();
     return out;
 }

@@ -345,23 +345,33 @@ Canvas::Canvas(const CanvasSpec& spec) : m_spec(spec) {
     clear();
 }
 
-void Canvas::markAllDirty() { m_dirty = PixelRect{0, 0, m_spec.widthPx, m_spec.heightPx}; }
+namespace {
 
-void Canvas::addDirty(const PixelRect& rect) {
+// The bounds of both (an empty one adds nothing).
+void unite(PixelRect& into, const PixelRect& rect) {
     if (rect.empty()) return;
-    if (m_dirty.empty()) {
-        m_dirty = rect;
+    if (into.empty()) {
+        into = rect;
         return;
     }
-    m_dirty.x0 = std::min(m_dirty.x0, rect.x0);
-    m_dirty.y0 = std::min(m_dirty.y0, rect.y0);
-    m_dirty.x1 = std::max(m_dirty.x1, rect.x1);
-    m_dirty.y1 = std::max(m_dirty.y1, rect.y1);
+    into.x0 = std::min(into.x0, rect.x0);
+    into.y0 = std::min(into.y0, rect.y0);
+    into.x1 = std::max(into.x1, rect.x1);
+    into.y1 = std::max(into.y1, rect.y1);
+}
+
+}  // namespace
+
+void Canvas::addDirty(int brush, const PixelRect& rect) {
+    if (rect.empty()) return;
+    const auto i = static_cast<std::size_t>(brush);
+    if (i >= m_dirty.size()) m_dirty.resize(i + 1);
+    unite(m_dirty[i], rect);
 }
 
 void Canvas::clear() {
     std::fill(m_buffer.begin(), m_buffer.end(), 0.0f);
-    markAllDirty();
+    m_allDirty = true;
 }
 
 void Canvas::liftBrush(int brush) { SP_ASSERT(brush >= 0, "brush index must not be negative"); }
@@ -427,7 +437,7 @@ void Canvas::stroke(int brush, const Vec2& from, const Vec2& to, const Cmy& colo
         for (std::size_t i = 0; i < 3; ++i) amount[i] = static_cast<float>(double{target.gain[i]} / length);
         paintSegment(target, seg, amount);
     }
-    addDirty(target.changed);
+    addDirty(brush, target.changed);
 }
 
 std::array<float, 3> Canvas::linearRgb(int x, int y) const {
@@ -456,9 +466,23 @@ Image8 Canvas::toImage() const {
 }
 
 PixelRect Canvas::takeDirty() {
-    const PixelRect out = m_dirty;
-    m_dirty = PixelRect{};
+    PixelRect out;
+    if (m_allDirty) {
+        out = PixelRect{0, 0, m_spec.widthPx, m_spec.heightPx};
+    } else {
+        for (const auto& d : m_dirty) unite(out, d);
+    }
+    m_allDirty = false;
+    std::fill(m_dirty.begin(), m_dirty.end(), PixelRect{});
     return out;
+}
+
+bool Canvas::takeDirty(std::vector<PixelRect>& perBrush) {
+    perBrush.assign(m_dirty.begin(), m_dirty.end());
+    std::fill(m_dirty.begin(), m_dirty.end(), PixelRect{});
+    const bool all = m_allDirty;
+    m_allDirty = false;
+    return all;
 }
 
 }  // namespace swarmpaint::canvas

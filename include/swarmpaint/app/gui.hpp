@@ -223,8 +223,7 @@ private:
     bool m_pressed = false;
     HoldMode m_hold = HoldMode::UntilReleased;
     coverage::DensityField m_field;  // scratch, reused per step
-    std::vector<canvas::PixelRect> m_dirty;
-    bool m_fullDirty = true;
+    std::vector<canvas::PixelRect> m_dirty;   // scratch for takeDirty: the canvas's, per robot
     int m_generation = 0;
     std::optional<mapping::MusicPainter> m_painter;
     double m_musicBase = 0.0;       // s, the music time of the last jump (start, seek)

@@ -100,7 +100,7 @@ public:
     // `dose` the optical density (paint) or exposure (light) laid on a pixel
     // covered for the whole step (flowRate * dt; >= 0, no upper limit).
     // A zero-length segment is a brush standing still: a disc of dose * alpha.
-    // The canvas keeps nothing per brush: painting does not depend on `brush`.
+    // Painting does not depend on `brush`; only the dirty rectangles are kept per brush.
     void stroke(int brush, const Vec2& from, const Vec2& to, const Cmy& colour, double widthM,
                 double dose);
 
@@ -121,18 +121,23 @@ public:
     // Pixels changed since the last call to takeDirty() (for texture uploads).
     // A new or cleared canvas is dirty all over.
     PixelRect takeDirty();
+    // The same per brush: perBrush[i] is the bounds of the pixels brush i
+    // changed (empty if none; sized to the highest brush that painted).
+    // Returns true when the canvas is dirty all over (new or cleared). Either
+    // form of takeDirty() takes what both report.
+    bool takeDirty(std::vector<PixelRect>& perBrush);
 
     // Metres -> pixel coordinates (continuous; pixel centres at +0.5; y down).
     Vec2 toPixels(const Vec2& metres) const;
 
 private:
-    void markAllDirty();
-    void addDirty(const PixelRect& rect);
+    void addDirty(int brush, const PixelRect& rect);
 
     CanvasSpec m_spec;
     double m_pxPerM = 1.0;
     std::vector<float> m_buffer;         // 3 floats per pixel, row-major: density D (paint) or exposure E (light)
-    PixelRect m_dirty;
+    std::vector<PixelRect> m_dirty;      // per brush, since the last takeDirty()
+    bool m_allDirty = true;              // new or cleared since the last takeDirty()
 };
 
 }  // namespace swarmpaint::canvas

@@ -65,6 +65,9 @@ public:
     bool externalDensities() const { return m_external; }
     // Back to blank paper (or black in light mode); the robots keep going.
     void clearCanvas();
+    // The canvas's changed pixels since the last call, per robot (its brush);
+    // true when all of it changed (new or cleared). See Canvas::takeDirty.
+    bool takeCanvasDirty(std::vector<canvas::PixelRect>& perRobot) { return m_canvas->takeDirty(perRobot); }
 
     // FNV-1a over poses (bit patterns) and the canvas buffer: equal digests,
     // equal runs.
