@@ -71,7 +71,8 @@ ChordModel::ChordModel(const ChordModelConfig& config) : m_config(config) {
         for (int root = 0; root < 12; ++root) {
             for (int bass : bassIntervals(q, config.inversions)) {
                 m_chords.push_back(makeChord(root, q, bass));
-                prior.push_back(qualityPrior(q, config) + (bass != 0 ? config.inversionPrior : 0.0));
+                prior.push_back(qualityPrior(q, config) + (bass != 0 ? config.inversionPrior : 0.0) +
+                                (bass == 7 ? config.sixFourPrior : 0.0));
             }
         }
     }
@@ -119,8 +120,13 @@ ChordModel::ChordModel(const ChordModelConfig& config) : m_config(config) {
         }
     }
     m_rootGroup.resize(m_chords.size());
+    m_rootHeard.resize(m_chords.size());
+    m_tones.resize(m_chords.size());
     for (std::size_t s = 0; s < m_chords.size(); ++s) {
-        m_rootGroup[s] = static_cast<std::uint8_t>(m_chords[s].isNoChord() ? 12 : m_chords[s].root);
+        const Chord& c = m_chords[s];
+        m_rootGroup[s] = static_cast<std::uint8_t>(c.isNoChord() ? 12 : c.root);
+        m_rootHeard[s] = !c.isNoChord() && !isSymmetric(c.quality) && config.missingRootPenalty > 0.0;
+        m_tones[s] = c.isNoChord() ? PitchClassMask{0} : c.pitchClasses();
     }
     m_motion[5] = config.fallingFifthBonus;
     m_motion[7] = config.risingFifthBonus;
@@ -147,6 +153,17 @@ void ChordModel::emissions(const ChromaFrame& frame, std::span<double> out) cons
     SP_ASSERT(out.size() == m_chords.size(), "one score per state");
     const auto t = toDistribution(frame.treble);
     const auto b = toDistribution(frame.bass);
+    // How much of the frame or span has a bass at all. Frames are
+    // max-normalised, so a span's pooled bass peaks at the share of its frames
+    // whose strongest bass note is that pitch class: a bass heard in one frame
+    // of five (a note of the next chord leaking in) is weak evidence, not the
+    // whole distribution that toDistribution makes of it.
+    double bassPresence = 1.0;
+    if (m_config.bassByPresence) {
+        bassPresence = 0.0;
+        for (float v : frame.bass) bassPresence = std::max(bassPresence, static_cast<double>(v));
+        bassPresence = std::min(1.0, bassPresence);
+    }
     // Quiet frames: the chroma is noise, N should win. A smooth log-odds term
     // of the energy relative to the silence level.
     const double e = static_cast<double>(frame.energy);
@@ -165,7 +182,22 @@ void ChordModel::emissions(const ChromaFrame& frame, std::span<double> out) cons
             treble += t[i] * static_cast<double>(m_logTone[s][i]);
             bass += b[i] * static_cast<double>(m_logBass[s][i]);
         }
-        double score = m_config.trebleWeight * treble + m_config.bassWeight * bass + m_framePrior[s];
+        double score = m_config.trebleWeight * treble + m_config.bassWeight * bassPresence * bass + m_framePrior[s];
+        if (m_rootHeard[s]) {
+            const PitchClassMask tones = m_tones[s];
+            double sum = 0.0;
+            int n = 0;
+            for (std::size_t i = 0; i < 12; ++i) {
+                if (tones & (1u << i)) {
+                    sum += t[i];
+                    ++n;
+                }
+            }
+            if (sum > 0.0) {
+                const double ratio = t[m_rootGroup[s]] * n / sum;
+                score -= m_config.missingRootPenalty * std::max(0.0, 1.0 - ratio);
+            }
+        }
         if (s == kNoChord) score += 20.0 * quiet - m_config.noChordPenalty * shaped * (1.0 - quiet);
         out[s] = score;
     }

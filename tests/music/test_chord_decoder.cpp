@@ -302,15 +302,78 @@ TEST(ChordSpans, FallingFifthDecidesAnAmbiguousResolution) {
     std::vector<ChromaSpan> spans;
     for (int k = 0; k < 4; ++k) spans.push_back(span(0.25 * k, {0, 0, 0.8f, 0, 0, 0.7f, 0, 1.0f, 0, 0, 0, 0.8f}, 7));
     for (int k = 4; k < 8; ++k) spans.push_back(span(0.25 * k, {0.5f, 0, 0, 0, 1.0f, 0, 0, 1.0f, 0, 0, 0, 0.55f}, 4));
-    ChordModelConfig plain;
+    // The weak C would also cost C the missing-root penalty: leave it out, so
+    // that only the falling fifth differs.
+    ChordModelConfig withFifth;
+    withFifth.missingRootPenalty = 0.0;
+    ChordModelConfig plain = withFifth;
     plain.fallingFifthBonus = 0.0;
     const auto without = decodeChordSpans(ChordModel(plain), spans);
-    const auto with = decodeChordSpans(ChordModel(), spans);
+    const auto with = decodeChordSpans(ChordModel(withFifth), spans);
     ASSERT_FALSE(without.empty());
     ASSERT_FALSE(with.empty());
     EXPECT_EQ(without.back().chord.root, 4) << toHarte(without.back().chord);   // E:min
     EXPECT_EQ(with.back().chord.root, 0) << toHarte(with.back().chord);         // C
     EXPECT_EQ(with.front().chord.root, 7);
+}
+
+TEST(ChordSpans, ABassInOneFrameOfASpanIsWeakEvidence) {
+    // F A C for a span of five frames with no bass note, except that the
+    // last frame catches the onset of a low C (the next chord's bass). The
+    // bass is 1/5 of the span, so the span stays F in root position; read as
+    // the whole bass it would make an F 6-4.
+    std::vector<ChromaFrame> frames;
+    for (int k = 0; k < 10; ++k) {
+        ChromaFrame f;
+        f.time = 0.05 * k + 0.025;
+        f.treble[5] = 1.0f;
+        f.treble[9] = 0.8f;
+        f.treble[0] = 0.6f;
+        if (k % 5 == 4) f.bass[0] = 1.0f;
+        f.energy = 1.0f;
+        frames.push_back(f);
+    }
+    const std::vector<double> bounds{0.0, 0.25, 0.5};
+    const auto spans = poolChroma(frames, bounds);
+    ASSERT_EQ(spans.size(), 2u);
+    const auto read = decodeChordSpans(ChordModel(), spans);
+    ASSERT_FALSE(read.empty());
+    EXPECT_EQ(toHarte(read.front().chord), "F:maj");
+    ChordModelConfig whole;
+    whole.bassByPresence = false;
+    const auto wholeRead = decodeChordSpans(ChordModel(whole), spans);
+    ASSERT_FALSE(wholeRead.empty());
+    EXPECT_EQ(toHarte(wholeRead.front().chord), "F:maj/5");
+}
+
+TEST(ChordSpans, BDFWithoutGIsTheLeadingToneTriad) {
+    // B D F over B with a faint G in C major (key context on): without the
+    // missing-root penalty the dominant bonus and the 7 chord's prior make it
+    // a rootless G:7/3; with it, it is what sounds, B:dim. (With no G at all
+    // both read B:dim; with G at 0.15 of B both read G:7/3.)
+    std::vector<ChromaSpan> spans;
+    for (int k = 0; k < 4; ++k) {
+        ChromaSpan s;
+        s.start = 0.25 * k;
+        s.end = s.start + 0.25;
+        s.frames = 5;
+        s.key = 0;   // C major
+        s.chroma.treble[11] = 1.0f;
+        s.chroma.treble[2] = 0.9f;
+        s.chroma.treble[5] = 0.9f;
+        s.chroma.treble[7] = 0.08f;   // a faint G (a partial, a passing note): the case is close
+        s.chroma.bass[11] = 1.0f;
+        s.chroma.energy = 1.0f;
+        spans.push_back(s);
+    }
+    const auto read = decodeChordSpans(ChordModel(), spans);
+    ASSERT_EQ(read.size(), 1u);
+    EXPECT_EQ(toHarte(read.front().chord), "B:dim");
+    ChordModelConfig rootless;
+    rootless.missingRootPenalty = 0.0;
+    const auto other = decodeChordSpans(ChordModel(rootless), spans);
+    ASSERT_EQ(other.size(), 1u);
+    EXPECT_EQ(toHarte(other.front().chord), "G:7/3");
 }
 
 TEST(ChordSegments, ChordsHoldThroughRests) {

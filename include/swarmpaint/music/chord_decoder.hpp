@@ -5,10 +5,12 @@
 //
 // States: N (no chord) and every root x quality x bass of the vocabulary.
 // Emission (log-likelihood of a frame under chord c, up to a constant):
-//     trebleWeight * sum_i t_i log q_i(c)  +  bassWeight * sum_i b_i log r_i(c)
-// with t, b the frame's treble and bass chroma scaled to sum 1, q(c) the
-// chord's tone profile (1 - floor spread over its tones, floor over the rest)
-// and r(c) its bass profile (1 - bassFloor on the bass pitch class). A chord
+//     trebleWeight * sum_i t_i log q_i(c)  +  bassWeight * p * sum_i b_i log r_i(c)
+//     - missingRootPenalty * max(0, 1 - t_root / mean of t over c's tones)
+// with t, b the frame's treble and bass chroma scaled to sum 1, p how much
+// of the frame has a bass at all, q(c) the chord's tone profile (1 - floor
+// spread over its tones, floor over the rest) and r(c) its bass profile
+// (1 - bassFloor on the bass pitch class). A chord
 // with more tones spreads its profile thinner, so a triad that sounds as a
 // triad is not read as a seventh (Occam). N has flat profiles, and quiet
 // frames favour it through an energy term.
@@ -39,6 +41,10 @@ struct ChordModelConfig {
     // the cadential 6-4 rule: dev majmin audio 0.746 -> 0.750, MIDI 0.780 ->
     // 0.788 (1.0 before; 0.3 and 0.7 no better).
     double bassWeight = 0.5;
+    // Scale the bass term by how much of the frame or span has a bass (see
+    // emissions()): a bass note that leaks into one frame of a span no longer
+    // counts as the span's whole bass. Dev majmin MIDI +0.003, audio +0.001.
+    bool bassByPresence = true;
     double toneFloor = 0.2;          // share of the treble profile outside the chord's tones (real chroma carries passing notes and partials)
     double bassFloor = 0.35;         // share of the bass profile off the bass note
     double meanChordSeconds = 1.2;   // expected time between chord changes
@@ -75,6 +81,13 @@ struct ChordModelConfig {
     // a rare reading (sus4, aug, a 6th chord, an inversion) must be borne out
     // by the chroma throughout, not only where it begins.
     double framePriorWeight = 0.6;
+    // Log-likelihood per frame taken from a chord whose root is weaker than
+    // its tones on average, times (1 - root / mean tone) in the treble chroma:
+    // a chord is heard from its root, so B D F is vii o rather than a rootless
+    // G7, and a passing tone does not make a triad a chord on a missing root.
+    // Not for dim7 and aug, whose roots are notational. Dev functions audio
+    // +0.005, MIDI +0.006 (0.25; 0.15-0.5 similar, 1 costs majmin).
+    double missingRootPenalty = 0.25;
     // Spans (beat-synchronous decoding): a span of n frames weighs n^this frames.
     double spanEvidenceExponent = 0.7;
     // Log prior of a quality relative to maj (0): rarer qualities need more evidence.
@@ -86,6 +99,10 @@ struct ChordModelConfig {
     // with a passing or suspended tone).
     double minPrior = -0.2, dominantSeventhPrior = -0.2, seventhPrior = -1.2, diminishedPrior = -0.8, otherPrior = -1.6,
            inversionPrior = -0.2;
+    // Added to the inversion prior for a chord with its fifth in the bass: the
+    // 6-4 position is the rarest of common-practice harmony (passing,
+    // pedal and cadential uses only). Dev MIDI majmin +0.003, audio +0.000.
+    double sixFourPrior = -0.3;
     // The diminished seventh (vii o7, applied or not: a common chord of the
     // period whose four minor thirds nothing else has) no rarer than maj:
     // dev audio functions 0.537 -> 0.550 (its category, 10 % of the time,
@@ -126,6 +143,8 @@ private:
     std::vector<float> m_keyBias;   // 24 x states
     std::vector<double> m_framePrior;   // framePriorWeight x the state's prior
     std::vector<std::uint8_t> m_rootGroup;   // root 0..11 of each state, 12 for N
+    std::vector<std::uint8_t> m_rootHeard;   // 1: the missing-root penalty applies
+    std::vector<PitchClassMask> m_tones;     // each state's pitch classes
     std::array<double, 12> m_motion{};       // log bonus by root interval (semitones up)
 
 public:
