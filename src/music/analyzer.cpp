@@ -60,14 +60,39 @@ bool isCadentialSixFour(const Chord& c, const Chord& next, const Key& key) {
     return sixFour && toDominant;
 }
 
+// The German augmented sixth: a 7 chord on the lowered sixth degree (Ab C Eb
+// Gb in C, which sounds as Ab C Eb F#) going on to the dominant (V or V7, any
+// inversion) or to the cadential 6-4 (the tonic triad over the dominant).
+bool isAugmentedSixth(const Chord& c, const Chord& next, const Key& key) {
+    if (c.quality != ChordQuality::Dom7 || c.root != (key.tonic + 8) % 12) return false;
+    const int dominant = (key.tonic + 7) % 12;
+    const ChordQuality tonic = key.minor ? ChordQuality::Min : ChordQuality::Maj;
+    const bool toDominant =
+        next.root == dominant && (next.quality == ChordQuality::Maj || next.quality == ChordQuality::Dom7);
+    const bool toSixFour = next.root == key.tonic && next.quality == tonic && next.bassInterval() == 7;
+    return toDominant || toSixFour;
+}
+
 // Turns decoded chords into segments with their local key and harmonic
-// function. The cadential 6-4 (sixFour) is known once the V after it is:
-// offline that is the whole segment; causally (lookAhead >= 0) only its
-// last lookAhead seconds, which are decided after the V has begun.
-void attachKeysAndFunctions(Analysis& a, const std::vector<ChordSegment>& chords, bool sixFour, double lookAhead) {
+// function. The cadential 6-4 (sixFour) and the augmented sixth are known
+// once the chord after them is: offline that is the whole segment; causally
+// (lookAhead >= 0) only its last lookAhead seconds, which are decided after
+// the next chord has begun.
+void attachKeysAndFunctions(Analysis& a, const std::vector<ChordSegment>& chords, bool sixFour, bool augmentedSixth,
+                            double lookAhead) {
     auto push = [&a](AnalysedSegment s) {
         s.function = classify(s.chord, s.key);
         a.segments.push_back(s);
+    };
+    // Keeps the part of s decided before the next chord began as it was.
+    auto splitOffUndecided = [&](AnalysedSegment& s) {
+        const double from = lookAhead >= 0.0 ? std::max(s.start, s.end - lookAhead) : s.start;
+        if (from > s.start) {
+            AnalysedSegment before = s;
+            before.end = from;
+            push(before);
+            s.start = from;
+        }
     };
     for (std::size_t i = 0; i < chords.size(); ++i) {
         const ChordSegment& c = chords[i];
@@ -78,15 +103,15 @@ void attachKeysAndFunctions(Analysis& a, const std::vector<ChordSegment>& chords
         s.chord = c.chord;
         s.key = keyAt(a.localKeys, 0.5 * (s.start + s.end));
         s.confidence = c.confidence;
-        if (sixFour && i + 1 < chords.size() && isCadentialSixFour(c.chord, chords[i + 1].chord, s.key)) {
-            const double from = lookAhead >= 0.0 ? std::max(s.start, s.end - lookAhead) : s.start;
-            if (from > s.start) {
-                AnalysedSegment before = s;
-                before.end = from;
-                push(before);
-                s.start = from;
-            }
+        const Chord* next = i + 1 < chords.size() ? &chords[i + 1].chord : nullptr;
+        if (sixFour && next && isCadentialSixFour(c.chord, *next, s.key)) {
+            splitOffUndecided(s);
             s.chord = makeChord((s.key.tonic + 7) % 12, ChordQuality::Maj);
+        } else if (augmentedSixth && next && isAugmentedSixth(c.chord, *next, s.key)) {
+            splitOffUndecided(s);
+            s.function = HarmonicFunction::Augmented;   // not classify(): the label still reads as a 7 chord
+            a.segments.push_back(s);
+            continue;
         }
         push(s);
     }
@@ -113,7 +138,7 @@ Analysis analyseFrames(const MusicFeatures& f, const AnalysisOptions& o) {
     a.localKeys = estimateLocalKeys(frames, o.keys);
     auto chords = decode(model, f, a.localKeys, o);
     holdChordsThroughRests(chords, o.restHoldSeconds);
-    attachKeysAndFunctions(a, chords, o.cadentialSixFour, o.online ? o.lagSeconds : -1.0);
+    attachKeysAndFunctions(a, chords, o.cadentialSixFour, o.augmentedSixth, o.online ? o.lagSeconds : -1.0);
     return a;
 }
 

@@ -189,6 +189,42 @@ TEST(Analyzer, SixFourThatDoesNotGoToTheDominantStaysTheTonic) {
     for (const auto& s : a.segments) EXPECT_NE(s.chord.root, 7) << toHarte(s.chord) << " at " << s.start;
 }
 
+// Function of the segment sounding at t, or none.
+HarmonicFunction functionAt(const Analysis& a, double t) {
+    for (const auto& s : a.segments)
+        if (t >= s.start && t < s.end) return s.function;
+    return HarmonicFunction::None;
+}
+
+TEST(Analyzer, GermanSixthBeforeTheDominantIsAugmented) {
+    // i  Ger+6  V  i in C minor, 2 s each, 4 times. The German sixth (Ab C Eb
+    // F#) sounds as Ab:7; going on to V it is the augmented sixth, so its
+    // function is augmented while its label stays Ab:7.
+    const MidiFile m = blockChords({{48, 60, 63, 67}, {44, 60, 63, 66, 72}, {43, 59, 62, 67}, {48, 60, 63, 67}}, 4);
+    const Analysis a = analyseMidi(m);
+    ASSERT_EQ(toString(a.globalKey), "C minor");
+    EXPECT_TRUE(hasLabel(a, "Ab:7"));
+    int augmented = 0;
+    for (int rep = 0; rep < 4; ++rep) augmented += functionAt(a, 8.0 * rep + 3.0) == HarmonicFunction::Augmented;
+    EXPECT_GE(augmented, 3);
+    AnalysisOptions plain;
+    plain.augmentedSixth = false;
+    const Analysis b = analyseMidi(m, plain);
+    for (int rep = 0; rep < 4; ++rep) EXPECT_NE(functionAt(b, 8.0 * rep + 3.0), HarmonicFunction::Augmented);
+}
+
+TEST(Analyzer, SeventhChordOnTheFlatSixthElsewhereStaysASeventh) {
+    // i iv V i  Ab7 Db V7 i in C minor: the Ab7 resolves as a dominant (to
+    // Db, the Neapolitan), not as an augmented sixth, so it keeps the table's
+    // reading.
+    const MidiFile m = blockChords({{48, 60, 63, 67}, {53, 60, 65, 68}, {43, 59, 62, 67}, {48, 60, 63, 67},
+                                    {44, 60, 63, 66, 72}, {49, 61, 65, 68}, {43, 59, 62, 65, 67}, {48, 60, 63, 67}},
+                                   3);
+    const Analysis a = analyseMidi(m);
+    ASSERT_EQ(toString(a.globalKey), "C minor");
+    for (const auto& s : a.segments) EXPECT_NE(s.function, HarmonicFunction::Augmented) << toHarte(s.chord) << " at " << s.start;
+}
+
 TEST(Analyzer, StaccatoChordsCarryOnThroughTheirRests) {
     // I IV V7 I struck for 0.5 s with 1.5 s of silence after each: the
     // harmony goes on through the rests, so nothing between the first and

@@ -63,6 +63,13 @@ struct AnalysisOptions {
     // V after it cost audio 0.009 (the bass chroma finds a 6-4 where there
     // is none too often).
     bool cadentialSixFour = true;
+    // Read a 7 chord on the lowered sixth degree of the local key (Ab C Eb
+    // Gb in C) going on to V or to the cadential 6-4 as the German augmented
+    // sixth (Ab C Eb F#: the same sound), whose function is `augmented`
+    // (shared/docs/harmony.md row 2). The chord label stays Ab:7. On dev such
+    // a chord is an augmented sixth in the labels 88-100 % of its time.
+    // Dev functions audio +0.002, MIDI +0.003.
+    bool augmentedSixth = true;
     // s: a chord carries on through the first this many seconds of a rest
     // (holdChordsThroughRests); 0 = every silence is N. Measured on dev:
     // MIDI majmin +0.019, audio +0.009.
