@@ -94,21 +94,24 @@ void normalise(std::array<float, 12>& chroma, ChromaNormalisation how) {
         for (float& v : chroma) v /= scale;
 }
 
-void notesToChroma(std::span<const float> notes, const NoteProfiles& p, ChromaFrame& frame) {
+// notes: activation per note for the treble chroma; bassNotes (same size)
+// for the bass chroma.
+void notesToChroma(std::span<const float> notes, std::span<const float> bassNotes, const NoteProfiles& p,
+                   ChromaFrame& frame) {
     frame.treble.fill(0.0f);
     frame.bass.fill(0.0f);
     float largestBass = 0.0f;
     for (std::size_t n = 0; n < notes.size(); ++n) {
         const int pc = pitchClass(p.firstPitch + static_cast<int>(n));
         frame.treble[static_cast<std::size_t>(pc)] += notes[n] * p.treble[n];
-        largestBass = std::max(largestBass, notes[n] * p.bass[n]);
+        largestBass = std::max(largestBass, bassNotes[n] * p.bass[n]);
     }
     if (largestBass > 0.0f) {
         // Soft "lowest note": each note is damped by the bass-weighted
         // activation sounding below it.
         float below = 0.0f;
         for (std::size_t n = 0; n < notes.size(); ++n) {
-            const float a = notes[n] * p.bass[n];
+            const float a = bassNotes[n] * p.bass[n];
             if (a <= 0.0f) continue;
             const int pc = pitchClass(p.firstPitch + static_cast<int>(n));
             frame.bass[static_cast<std::size_t>(pc)] += a * std::exp(-p.lowestEmphasis * below / largestBass);
@@ -499,7 +502,7 @@ void ChromaExtractor::Impl::analyse() {
 
     // 5. Notes, then 6. chroma.
     solveNnls();
-    notesToChroma(act, profiles, out);
+    notesToChroma(act, act, profiles, out);
     emit(out);
 }
 
@@ -604,36 +607,63 @@ std::vector<ChromaFrame> midiChroma(const MidiFile& midi, double hop, double sam
     const double duration = std::max(0.0, midi.duration);
     // ceil(duration / step), forgiving rounding just above an integer.
     const auto count = static_cast<std::size_t>(std::max(0.0, std::ceil(duration / step - 1e-9)));
-    std::vector<float> activity(count * noteCount, 0.0f);
-    for (const MidiNote& note : midi.notes) {
-        if (note.pitch < firstPitch || note.pitch > lastPitch || !(note.end > note.start) || count == 0) continue;
+    // Adds a note sounding over [start, end) to an activity grid (frames x notes).
+    auto addNote = [&](std::vector<float>& grid, const MidiNote& note, double end) {
+        if (note.pitch < firstPitch || note.pitch > lastPitch || !(end > note.start) || count == 0) return;
         const double velocity = std::clamp(note.velocity, 0, 127) / 127.0;
         const double first = std::max(0.0, std::floor((note.start - 0.5 * step) / step));
-        const double last = std::min(static_cast<double>(count - 1), std::ceil((note.end + 0.5 * step) / step));
+        const double last = std::min(static_cast<double>(count - 1), std::ceil((end + 0.5 * step) / step));
         for (auto i = static_cast<std::size_t>(first); static_cast<double>(i) <= last; ++i) {
             const double t = static_cast<double>(i) * step;
             const double a = std::max(note.start, t - 0.5 * step) - note.start;  // s after onset
-            const double b = std::min(note.end, t + 0.5 * step) - note.start;
+            const double b = std::min(end, t + 0.5 * step) - note.start;
             if (!(b > a)) continue;
             // Integral of the envelope floor + (1 - floor) exp(-s / decay) over [a, b].
             const double integral =
                 kMidiEnvelopeFloor * (b - a) +
                 (1.0 - kMidiEnvelopeFloor) * kMidiDecaySeconds *
                     (std::exp(-a / kMidiDecaySeconds) - std::exp(-b / kMidiDecaySeconds));
-            activity[i * noteCount + static_cast<std::size_t>(note.pitch - firstPitch)] +=
+            grid[i * noteCount + static_cast<std::size_t>(note.pitch - firstPitch)] +=
                 static_cast<float>(velocity * integral / step);
         }
+    };
+    std::vector<float> activity(count * noteCount, 0.0f);
+    for (const MidiNote& note : midi.notes) addNote(activity, note, note.end);
+    // The bass grid: notes held on after their release (midiBassHoldSeconds)
+    // until a note at or below them begins.
+    const double hold = std::max(0.0, profiles.midiBassHoldSeconds);
+    std::vector<float> bassActivity;
+    if (hold > 0.0) {
+        bassActivity.assign(count * noteCount, 0.0f);
+        std::vector<std::size_t> order(midi.notes.size());
+        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::size_t a, std::size_t b) { return midi.notes[a].start < midi.notes[b].start; });
+        // A note struck within this of another counts as the same onset (a chord).
+        constexpr double kSameOnset = 0.01;   // s
+        for (std::size_t k = 0; k < order.size(); ++k) {
+            const MidiNote& note = midi.notes[order[k]];
+            double end = note.end + hold;
+            for (std::size_t j = k + 1; j < order.size(); ++j) {
+                const MidiNote& later = midi.notes[order[j]];
+                if (later.start >= end) break;
+                if (later.start > note.start + kSameOnset && later.pitch <= note.pitch) end = std::max(note.end, later.start);
+            }
+            addNote(bassActivity, note, end);
+        }
     }
+    const std::vector<float>& bassGrid = hold > 0.0 ? bassActivity : activity;
     const NoteProfiles p = makeProfiles(profiles, firstPitch, static_cast<int>(noteCount));
     std::vector<ChromaFrame> frames(count);
     for (std::size_t i = 0; i < count; ++i) {
         const std::span<const float> notes(activity.data() + i * noteCount, noteCount);
+        const std::span<const float> bassNotes(bassGrid.data() + i * noteCount, noteCount);
         ChromaFrame& f = frames[i];
         f.time = static_cast<double>(i) * step;
         float energy = 0.0f;
         for (float v : notes) energy += v;
         f.energy = energy;
-        notesToChroma(notes, p, f);
+        notesToChroma(notes, bassNotes, p, f);
     }
     return frames;
 }

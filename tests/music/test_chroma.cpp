@@ -515,6 +515,50 @@ TEST(ChromaTest, MidiChromaGivesNotePitchClasses) {
 }
 
 // The same notes rendered by the synth and read by the audio path agree with
+// A broken-chord accompaniment, D3 G3 B3 as eighths at 0.15 s (each note
+// released as the next begins, no pedal): its bass is D throughout, though G
+// and B are the lowest sounding note while they play. A lower note (C3)
+// ends the hold at once; after the hold's time the bass is what sounds.
+TEST(ChromaTest, MidiBassHoldsTheLowestNoteOfABrokenChord) {
+    MidiFile midi;
+    auto add = [&](int pitch, double start, double end) {
+        MidiNote n;
+        n.pitch = pitch;
+        n.start = start;
+        n.end = end;
+        n.velocity = 80;
+        midi.notes.push_back(n);
+    };
+    for (int rep = 0; rep < 4; ++rep) {
+        const double t = 0.45 * rep;
+        add(50, t, t + 0.15);          // D3
+        add(55, t + 0.15, t + 0.3);    // G3
+        add(59, t + 0.3, t + 0.45);    // B3
+    }
+    add(48, 1.8, 1.95);   // C3
+    add(59, 1.95, 3.0);   // B3, held long
+    midi.duration = 3.0;
+    auto bassAt = [](const std::vector<ChromaFrame>& frames, double t) {
+        const ChromaFrame& f = frames[static_cast<std::size_t>(std::lround(t * kSampleRate / 2048))];
+        return static_cast<int>(std::max_element(f.bass.begin(), f.bass.end()) - f.bass.begin());
+    };
+    const std::vector<ChromaFrame> held = midiChroma(midi, 2048, kSampleRate);
+    ChromaConfig plain;
+    plain.midiBassHoldSeconds = 0.0;
+    const std::vector<ChromaFrame> sounding = midiChroma(midi, 2048, kSampleRate, plain);
+    for (double t : {0.22, 0.37, 0.67, 1.27}) {
+        EXPECT_EQ(bassAt(held, t), 2) << "t = " << t;   // D
+        EXPECT_NE(bassAt(sounding, t), 2) << "t = " << t;
+    }
+    EXPECT_EQ(bassAt(held, 2.05), 0);    // C3, lower, ended D's hold; held 0.1 s after its release
+    EXPECT_EQ(bassAt(held, 2.6), 11);    // then B, the note that sounds
+    // The treble chroma is the notes that sound, hold or not.
+    for (double t : {0.22, 0.37, 2.6}) {
+        const auto i = static_cast<std::size_t>(std::lround(t * kSampleRate / 2048));
+        EXPECT_EQ(held[i].treble, sounding[i].treble) << "t = " << t;
+    }
+}
+
 // midiChroma: frame-wise cosine similarity of the treble chroma and agreement
 // of the bass maximum over the sounding frames.
 TEST(ChromaTest, MidiChromaAgreesWithAudioChroma) {
