@@ -630,7 +630,7 @@ std::vector<ChromaFrame> midiChroma(const MidiFile& midi, double hop, double sam
     std::vector<float> activity(count * noteCount, 0.0f);
     for (const MidiNote& note : midi.notes) addNote(activity, note, note.end);
     // The bass grid: notes held on after their release (midiBassHoldSeconds)
-    // until a note at or below them begins.
+    // until a note at or below them, or a step above, begins.
     const double hold = std::max(0.0, profiles.midiBassHoldSeconds);
     std::vector<float> bassActivity;
     if (hold > 0.0) {
@@ -641,13 +641,16 @@ std::vector<ChromaFrame> midiChroma(const MidiFile& midi, double hop, double sam
                          [&](std::size_t a, std::size_t b) { return midi.notes[a].start < midi.notes[b].start; });
         // A note struck within this of another counts as the same onset (a chord).
         constexpr double kSameOnset = 0.01;   // s
+        // A note at most this many semitones above ends a hold too: a bass
+        // line moving up by step (F2 G2 under ii6 I6/4) is a new bass note.
+        constexpr int kStepAbove = 2;
         for (std::size_t k = 0; k < order.size(); ++k) {
             const MidiNote& note = midi.notes[order[k]];
             double end = note.end + hold;
             for (std::size_t j = k + 1; j < order.size(); ++j) {
                 const MidiNote& later = midi.notes[order[j]];
                 if (later.start >= end) break;
-                if (later.start > note.start + kSameOnset && later.pitch <= note.pitch) end = std::max(note.end, later.start);
+                if (later.start > note.start + kSameOnset && later.pitch <= note.pitch + kStepAbove) end = std::max(note.end, later.start);
             }
             addNote(bassActivity, note, end);
         }

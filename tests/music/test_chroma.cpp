@@ -517,8 +517,9 @@ TEST(ChromaTest, MidiChromaGivesNotePitchClasses) {
 // The same notes rendered by the synth and read by the audio path agree with
 // A broken-chord accompaniment, D3 G3 B3 as eighths at 0.15 s (each note
 // released as the next begins, no pedal): its bass is D throughout, though G
-// and B are the lowest sounding note while they play. A lower note (C3)
-// ends the hold at once; after the hold's time the bass is what sounds.
+// and B are the lowest sounding note while they play. A lower note (C3) or
+// one a step above (F2 to G2) ends the hold at once; after the hold's time
+// the bass is what sounds.
 TEST(ChromaTest, MidiBassHoldsTheLowestNoteOfABrokenChord) {
     MidiFile midi;
     auto add = [&](int pitch, double start, double end) {
@@ -537,7 +538,9 @@ TEST(ChromaTest, MidiBassHoldsTheLowestNoteOfABrokenChord) {
     }
     add(48, 1.8, 1.95);   // C3
     add(59, 1.95, 3.0);   // B3, held long
-    midi.duration = 3.0;
+    add(41, 3.0, 3.15);   // F2, then the bass steps up
+    add(43, 3.2, 3.5);    // G2
+    midi.duration = 4.0;
     auto bassAt = [](const std::vector<ChromaFrame>& frames, double t) {
         const ChromaFrame& f = frames[static_cast<std::size_t>(std::lround(t * kSampleRate / 2048))];
         return static_cast<int>(std::max_element(f.bass.begin(), f.bass.end()) - f.bass.begin());
@@ -552,6 +555,8 @@ TEST(ChromaTest, MidiBassHoldsTheLowestNoteOfABrokenChord) {
     }
     EXPECT_EQ(bassAt(held, 2.05), 0);    // C3, lower, ended D's hold; held 0.1 s after its release
     EXPECT_EQ(bassAt(held, 2.6), 11);    // then B, the note that sounds
+    EXPECT_EQ(bassAt(held, 3.17), 5);    // F2 held through the gap
+    EXPECT_EQ(bassAt(held, 3.35), 7);    // G2, a step above, ends F's hold
     // The treble chroma is the notes that sound, hold or not.
     for (double t : {0.22, 0.37, 2.6}) {
         const auto i = static_cast<std::size_t>(std::lround(t * kSampleRate / 2048));

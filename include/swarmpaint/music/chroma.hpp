@@ -134,12 +134,15 @@ struct ChromaConfig {
     // chroma even when a chord tone above it is louder. 0 = no such weighting.
     double bassLowestEmphasis = 1.0;
     // MIDI (midiChroma) only, s >= 0: in the bass chroma a note sounds on
-    // for up to this long after its release, until a note at or below it
-    // begins. The bass of a broken-chord accompaniment (D3 G3 B3, D3 G3 B3)
-    // is its lowest note, D, though G and B are the lowest sounding note
-    // once D is released. Dev MIDI majmin +0.007, functions +0.006, key
-    // +0.011 at 0.4 (0.3-0.45 alike; 1.0 nothing). Audio keeps what the
-    // spectrum holds.
+    // for up to this long after its release, until a note at or below it,
+    // or at most a whole tone above it (the bass moving on by step), begins.
+    // A staccato bass note still governs the harmony through its rest, and
+    // the bass of a broken-chord accompaniment (D3 G3 B3, D3 G3 B3) is its
+    // lowest note, D, though G and B are the lowest sounding note once D is
+    // released. Dev MIDI majmin +0.010, functions +0.010, key +0.005 at
+    // 0.4 s (0.3-0.45 alike; 1.0 nothing; without the step rule the key
+    // gained 0.011 but chords 0.003 less). Audio keeps what the spectrum
+    // holds (the same hold there cost 0.005 majmin).
     double midiBassHoldSeconds = 0.4;
     ChromaNormalisation normalisation = ChromaNormalisation::Max;
     // RMS amplitude (full scale = 1) between minPitch and maxPitch below which a
