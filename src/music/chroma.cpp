@@ -596,6 +596,14 @@ std::vector<ChromaFrame> computeChroma(std::span<const float> samples, const Chr
     return frames;
 }
 
+ChromaConfig symbolicChromaConfig() {
+    ChromaConfig c;
+    c.bassHigh = 60;
+    c.bassTaper = 12;
+    c.bassLowestEmphasis = 3.0;
+    return c;
+}
+
 std::vector<ChromaFrame> midiChroma(const MidiFile& midi, double hop, double sampleRate, const ChromaConfig& profiles) {
     if (!(hop > 0.0) || !(sampleRate > 0.0) || !std::isfinite(hop) || !std::isfinite(sampleRate))
         throw std::invalid_argument("midiChroma: hop and sampleRate must be positive");

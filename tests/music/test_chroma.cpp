@@ -515,6 +515,28 @@ TEST(ChromaTest, MidiChromaGivesNotePitchClasses) {
 }
 
 // The same notes rendered by the synth and read by the audio path agree with
+// MIDI notes are exact, so the symbolic register takes a bass up to middle
+// C and beyond: a D major chord whose lowest note is D4 (a left hand in the
+// tenor) has D as its bass. The audio register (full only up to C3, out by
+// C4) sees no bass there at all.
+TEST(ChromaTest, MidiBassReachesATenorLeftHand) {
+    MidiFile midi;
+    for (int p : {62, 66, 69, 74}) {
+        MidiNote n;
+        n.pitch = p;
+        n.start = 0.0;
+        n.end = 1.0;
+        midi.notes.push_back(n);
+    }
+    midi.duration = 1.0;
+    const auto symbolic = midiChroma(midi, 2048, kSampleRate);
+    const auto audioRegister = midiChroma(midi, 2048, kSampleRate, ChromaConfig{});
+    const ChromaFrame& f = symbolic[10];
+    EXPECT_EQ(std::max_element(f.bass.begin(), f.bass.end()) - f.bass.begin(), 2);   // D
+    EXPECT_GT(f.bass[2], 2.0f * std::max(f.bass[6], f.bass[9]));   // the lowest note outweighs F# and A
+    EXPECT_EQ(*std::max_element(audioRegister[10].bass.begin(), audioRegister[10].bass.end()), 0.0f);
+}
+
 // A broken-chord accompaniment, D3 G3 B3 as eighths at 0.15 s (each note
 // released as the next begins, no pedal): its bass is D throughout, though G
 // and B are the lowest sounding note while they play. A lower note (C3) or

@@ -205,6 +205,17 @@ private:
     std::unique_ptr<Impl> m_impl;
 };
 
+// The register profiles for exact notes (MIDI): the bass register takes
+// notes fully up to middle C (C4) and fades out by C5, and the lowest note
+// outweighs the notes above it more (bassLowestEmphasis 3). From audio a high
+// bass register takes in the chords' partials and the transcription's ghost
+// notes; exact notes have neither, and a left hand in the tenor register
+// (Alberti figures around C4, a bass line in octaves above C3) is still the
+// bass. Dev MIDI, with the bass hold: majmin 0.798 -> 0.802, functions
+// 0.631 -> 0.639, key 0.948 -> 0.951 (C3 and emphasis 1 before; full up to
+// F#4 or C5, or emphasis 5: no better).
+ChromaConfig symbolicChromaConfig();
+
 // All frames of a whole signal (process + finish).
 std::vector<ChromaFrame> computeChroma(std::span<const float> samples, const ChromaConfig& config = {});
 
@@ -218,6 +229,6 @@ std::vector<ChromaFrame> computeChroma(std::span<const float> samples, const Chr
 // same register profiles, lowest-note emphasis and normalisation, from
 // `profiles`; notes outside minPitch..maxPitch are ignored). hop in samples.
 std::vector<ChromaFrame> midiChroma(const MidiFile& midi, double hop, double sampleRate,
-                                    const ChromaConfig& profiles = {});
+                                    const ChromaConfig& profiles = symbolicChromaConfig());
 
 }  // namespace swarmpaint::music
