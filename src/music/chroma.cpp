@@ -601,6 +601,7 @@ ChromaConfig symbolicChromaConfig() {
     c.bassHigh = 60;
     c.bassTaper = 12;
     c.bassLowestEmphasis = 3.0;
+    c.trebleLow = 36;
     return c;
 }
 

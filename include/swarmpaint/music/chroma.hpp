@@ -206,14 +206,17 @@ private:
 };
 
 // The register profiles for exact notes (MIDI): the bass register takes
-// notes fully up to middle C (C4) and fades out by C5, and the lowest note
-// outweighs the notes above it more (bassLowestEmphasis 3). From audio a high
-// bass register takes in the chords' partials and the transcription's ghost
-// notes; exact notes have neither, and a left hand in the tenor register
-// (Alberti figures around C4, a bass line in octaves above C3) is still the
-// bass. Dev MIDI, with the bass hold: majmin 0.798 -> 0.802, functions
-// 0.631 -> 0.639, key 0.948 -> 0.951 (C3 and emphasis 1 before; full up to
-// F#4 or C5, or emphasis 5: no better).
+// notes fully up to middle C (C4) and fades out by C5, the lowest note
+// outweighs the notes above it more (bassLowestEmphasis 3), and the treble
+// takes notes fully from C2 (trebleLow 36). From audio a high bass register
+// takes in the chords' partials and the transcription's ghost notes, and a
+// low treble the bass's partials; exact notes have neither, and a left hand
+// in the tenor register (Alberti figures around C4) is still the bass. Dev
+// MIDI, with the bass hold: majmin 0.798 -> 0.802, functions 0.631 ->
+// 0.639, key 0.948 -> 0.951 for the bass register (C3 and emphasis 1
+// before; full up to F#4 or C5, or emphasis 5: no better), then majmin
+// 0.804, functions 0.640 with the treble from C2 (from C1 or G1 the same;
+// from C4 0.782).
 ChromaConfig symbolicChromaConfig();
 
 // All frames of a whole signal (process + finish).
