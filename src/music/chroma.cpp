@@ -655,11 +655,15 @@ std::vector<ChromaFrame> midiChroma(const MidiFile& midi, double hop, double sam
         constexpr int kStepAbove = 2;
         for (std::size_t k = 0; k < order.size(); ++k) {
             const MidiNote& note = midi.notes[order[k]];
+            // The first such note decides (the notes are in onset order).
             double end = note.end + hold;
             for (std::size_t j = k + 1; j < order.size(); ++j) {
                 const MidiNote& later = midi.notes[order[j]];
                 if (later.start >= end) break;
-                if (later.start > note.start + kSameOnset && later.pitch <= note.pitch + kStepAbove) end = std::max(note.end, later.start);
+                if (later.start > note.start + kSameOnset && later.pitch <= note.pitch + kStepAbove) {
+                    end = std::max(note.end, later.start);
+                    break;
+                }
             }
             addNote(bassActivity, note, end);
         }
