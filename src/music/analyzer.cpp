@@ -133,6 +133,7 @@ Analysis analyseFrames(const MusicFeatures& f, const AnalysisOptions& o) {
     a.duration = f.duration;
     ChordModelConfig cc = o.chords;
     cc.frameSeconds = kHop / kAnalysisRate;
+    if (f.symbolic) cc.spanEvidenceExponent = o.symbolicSpanEvidenceExponent;
     const ChordModel model(cc);
     a.globalKey = estimateGlobalKey(frames, o.keys);
     a.localKeys = estimateLocalKeys(frames, o.keys);

@@ -70,6 +70,13 @@ struct AnalysisOptions {
     // a chord is an augmented sixth in the labels 88-100 % of its time.
     // Dev functions audio +0.002, MIDI +0.003.
     bool augmentedSixth = true;
+    // MIDI (exact notes): the chord model's span evidence exponent
+    // (ChordModelConfig::spanEvidenceExponent, 0.7 for audio). The frames of
+    // a held chord are exact copies of each other, so a span of n of them
+    // tells less beyond its first than n frames of audio, whose noise is
+    // partly independent. Dev MIDI majmin 0.804 -> 0.809, sevenths +0.003,
+    // functions +0.001 at 0.55 (0.45-0.5 alike); on audio 0.55 costs 0.002.
+    double symbolicSpanEvidenceExponent = 0.55;
     // s: a chord carries on through the first this many seconds of a rest
     // (holdChordsThroughRests); 0 = every silence is N. Measured on dev:
     // MIDI majmin +0.019, audio +0.009.
