@@ -127,13 +127,24 @@ double medianChordSeconds(const std::vector<AnalysedSegment>& segments) {
     return d[d.size() / 2];
 }
 
-Analysis analyseFrames(const MusicFeatures& f, const AnalysisOptions& o) {
+// The options as they apply to these features: exact notes (MIDI) take the
+// symbolic span exponent and key concentration.
+AnalysisOptions optionsFor(const MusicFeatures& f, const AnalysisOptions& options) {
+    AnalysisOptions o = options;
+    if (f.symbolic) {
+        o.chords.spanEvidenceExponent = options.symbolicSpanEvidenceExponent;
+        o.keys.concentration = options.symbolicKeyConcentration;
+    }
+    return o;
+}
+
+Analysis analyseFrames(const MusicFeatures& f, const AnalysisOptions& options) {
+    const AnalysisOptions o = optionsFor(f, options);
     const auto frames = std::span<const ChromaFrame>(f.frames);
     Analysis a;
     a.duration = f.duration;
     ChordModelConfig cc = o.chords;
     cc.frameSeconds = kHop / kAnalysisRate;
-    if (f.symbolic) cc.spanEvidenceExponent = o.symbolicSpanEvidenceExponent;
     const ChordModel model(cc);
     a.globalKey = estimateGlobalKey(frames, o.keys);
     a.localKeys = estimateLocalKeys(frames, o.keys);

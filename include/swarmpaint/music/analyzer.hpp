@@ -77,6 +77,13 @@ struct AnalysisOptions {
     // partly independent. Dev MIDI majmin 0.804 -> 0.809, sevenths +0.003,
     // functions +0.001 at 0.55 (0.45-0.5 alike); on audio 0.55 costs 0.002.
     double symbolicSpanEvidenceExponent = 0.55;
+    // MIDI: the key model's concentration (KeyConfig::concentration, 6 for
+    // audio). Chroma from exact notes has no partials or noise, so each
+    // block's key evidence is sharper and at the audio weight the local key
+    // follows every tonicisation. Dev MIDI functions 0.641 -> 0.650, majmin
+    // and key unchanged (2: 0.646, 4: 0.648); on audio 3-4 gain nothing
+    // (functions +0.001, majmin -0.002).
+    double symbolicKeyConcentration = 3.0;
     // s: a chord carries on through the first this many seconds of a rest
     // (holdChordsThroughRests); 0 = every silence is N. Measured on dev:
     // MIDI majmin +0.019, audio +0.009.
