@@ -636,6 +636,7 @@ std::vector<ChromaFrame> midiChroma(const MidiFile& midi, double hop, double sam
                 static_cast<float>(velocity * integral / step);
         }
     };
+    const NoteProfiles p = makeProfiles(profiles, firstPitch, static_cast<int>(noteCount));
     std::vector<float> activity(count * noteCount, 0.0f);
     for (const MidiNote& note : midi.notes) addNote(activity, note, note.end);
     // The bass grid: notes held on after their release (midiBassHoldSeconds)
@@ -655,6 +656,9 @@ std::vector<ChromaFrame> midiChroma(const MidiFile& midi, double hop, double sam
         constexpr int kStepAbove = 2;
         for (std::size_t k = 0; k < order.size(); ++k) {
             const MidiNote& note = midi.notes[order[k]];
+            // Notes above the bass register have no part in the bass chroma.
+            if (note.pitch < firstPitch || note.pitch > lastPitch || p.bass[static_cast<std::size_t>(note.pitch - firstPitch)] <= 0.0f)
+                continue;
             // The first such note decides (the notes are in onset order).
             double end = note.end + hold;
             for (std::size_t j = k + 1; j < order.size(); ++j) {
@@ -669,7 +673,6 @@ std::vector<ChromaFrame> midiChroma(const MidiFile& midi, double hop, double sam
         }
     }
     const std::vector<float>& bassGrid = hold > 0.0 ? bassActivity : activity;
-    const NoteProfiles p = makeProfiles(profiles, firstPitch, static_cast<int>(noteCount));
     std::vector<ChromaFrame> frames(count);
     for (std::size_t i = 0; i < count; ++i) {
         const std::span<const float> notes(activity.data() + i * noteCount, noteCount);
