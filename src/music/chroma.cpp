@@ -148,6 +148,7 @@ void validate(const ChromaConfig& c) {
     require(c.trebleTaper >= 0.0 && c.bassTaper >= 0.0 && c.trebleLow <= c.trebleHigh && c.bassLow <= c.bassHigh,
             "register profiles need low <= high and tapers >= 0");
     require(c.bassLowestEmphasis >= 0.0 && std::isfinite(c.bassLowestEmphasis), "bassLowestEmphasis must be >= 0");
+    require(c.bassFundamentalShare >= 0.0 && c.bassFundamentalShare <= 1.0, "bassFundamentalShare must be in [0, 1]");
     require(c.silenceRms >= 0.0 && std::isfinite(c.silenceRms), "silenceRms must be >= 0");
 }
 
@@ -188,6 +189,7 @@ struct ChromaExtractor::Impl {
     std::vector<std::uint32_t> colFirst, colEnd;
     std::vector<float> gram;
     std::vector<float> rhs, grad, act;
+    std::vector<float> bassAct;   // act with ghost notes discounted, for the bass chroma
     NoteProfiles profiles;
 
     // Streaming: the last n samples of the zero-padded signal.
@@ -208,6 +210,7 @@ struct ChromaExtractor::Impl {
     void writeZeros(std::size_t count);
     void analyse();
     void solveNnls();
+    void discountGhostBass();   // act -> bassAct (ChromaConfig::bassFundamentalShare)
     void emit(ChromaFrame& made);
 };
 
@@ -254,6 +257,7 @@ ChromaExtractor::Impl::Impl(const ChromaConfig& c)
     rhs.resize(notes);
     grad.resize(notes);
     act.assign(notes, 0.0f);
+    bassAct.assign(notes, 0.0f);
     profiles = makeProfiles(cfg, firstPitch, static_cast<int>(notes));
     ring.assign(n, 0.0f);
     queue.reserve(kQueueReserve);
@@ -502,8 +506,39 @@ void ChromaExtractor::Impl::analyse() {
 
     // 5. Notes, then 6. chroma.
     solveNnls();
-    notesToChroma(act, act, profiles, out);
+    discountGhostBass();
+    notesToChroma(act, bassAct, profiles, out);
     emit(out);
+}
+
+void ChromaExtractor::Impl::discountGhostBass() {
+    const auto share = static_cast<float>(cfg.bassFundamentalShare);
+    if (!(share > 0.0f)) {
+        std::copy(act.begin(), act.end(), bassAct.begin());
+        return;
+    }
+    // The tuned (unwhitened) log spectrum's magnitude at a note's centre,
+    // +-1 log bin (a third of a semitone), relative to the frame's largest.
+    float top = 0.0f;
+    for (std::size_t j = 0; j < logBins; ++j) top = std::max(top, tuned[j]);
+    const auto centreBin = static_cast<std::size_t>(centre);
+    const auto perSemitone = static_cast<std::size_t>(bps);
+    auto magnitudeAt = [&](std::size_t note) {
+        if (note >= notes) return 0.0f;
+        const std::size_t c = note * perSemitone + centreBin;
+        float m = tuned[c];
+        if (c > 0) m = std::max(m, tuned[c - 1]);
+        if (c + 1 < logBins) m = std::max(m, tuned[c + 1]);
+        return m;
+    };
+    for (std::size_t a = 0; a < notes; ++a) {
+        if (act[a] <= 0.0f || profiles.bass[a] <= 0.0f || !(top > 0.0f)) {
+            bassAct[a] = act[a];
+            continue;
+        }
+        const float heard = std::max(magnitudeAt(a), magnitudeAt(a + 12)) / top;
+        bassAct[a] = act[a] * std::min(1.0f, heard / share);
+    }
 }
 
 void ChromaExtractor::Impl::solveNnls() {

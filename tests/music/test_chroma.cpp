@@ -265,6 +265,33 @@ TEST(ChromaTest, SyntheticChordsTrebleAndBass) {
     EXPECT_LE(worstTuning, 5.0);
 }
 
+// A first-inversion triad with its bass in the tenor (the third in C3..B3)
+// under the root, fifth and root an octave up (C4 G4 C5 over E3): those
+// upper notes are partials 4, 6 and 8 of the root two octaves down (C2), so
+// the transcription finds a ghost C2 that the lowest-note weighting would
+// make the bass. Its fundamental and octave are not in the spectrum, and the
+// bass chroma discounts it for that: the bass is the third.
+TEST(ChromaTest, GhostRootUnderATenorBassIsNotTheBass) {
+    const PianoSynth synth;
+    ChromaConfig without;
+    without.bassFundamentalShare = 0.0;
+    int hits = 0, hitsWithout = 0, total = 0;
+    for (int root = 0; root < 12; ++root) {
+        for (bool minor : {false, true}) {
+            const int third = 48 + mod12(root + (minor ? 3 : 4));
+            const int top = 60 + root;
+            const std::vector<float> x = chordSignal(synth, {third, top, top + 7, top + 12}, 0.0, {0.4, 0.5, 0.5, 0.5}, 1.3);
+            const int expected = mod12(third);
+            hits += argmax(meanChroma(computeChroma(x), 0.25, 1.0).second) == expected ? 1 : 0;
+            hitsWithout += argmax(meanChroma(computeChroma(x, without), 0.25, 1.0).second) == expected ? 1 : 0;
+            ++total;
+        }
+    }
+    std::printf("[chroma] tenor-bass first inversions: bass right %d / %d (%d without the fundamental check)\n", hits,
+                total, hitsWithout);
+    EXPECT_GE(hits, total - 1);
+}
+
 // A single tone in the treble register (C3..C6, full treble weight): at least
 // 0.6 of the chroma mass on its pitch class. Plain FFT chroma spreads a tone
 // over its partials' pitch classes (3rd harmonic: the fifth, 5th: the major
@@ -448,6 +475,8 @@ TEST(ChromaTest, RejectsBadConfiguration) {
     EXPECT_THROW(ChromaExtractor(bad([](ChromaConfig& c) { c.harmonicDecay = 1.0; })), std::invalid_argument);
     EXPECT_THROW(ChromaExtractor(bad([](ChromaConfig& c) { c.sampleRate = 8000; })), std::invalid_argument);  // C8 > Nyquist
     EXPECT_THROW(ChromaExtractor(bad([](ChromaConfig& c) { c.minPitch = 90, c.maxPitch = 80; })), std::invalid_argument);
+    EXPECT_THROW(ChromaExtractor(bad([](ChromaConfig& c) { c.bassFundamentalShare = 1.5; })), std::invalid_argument);
+    EXPECT_THROW(ChromaExtractor(bad([](ChromaConfig& c) { c.bassFundamentalShare = std::nan(""); })), std::invalid_argument);
     EXPECT_NO_THROW(ChromaExtractor(bad([](ChromaConfig& c) { c.frameSize = 4096, c.hop = 1024; })));
 }
 

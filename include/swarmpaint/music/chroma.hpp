@@ -29,7 +29,9 @@
 //   6. Chroma: treble = note activations weighted by a mid-register profile and
 //      folded to pitch classes; bass = activations weighted by a low-register
 //      profile and by how few notes sound below them (the lowest strong note
-//      dominates). Each normalised as `normalisation` says.
+//      dominates), each first discounted when its fundamental and octave are
+//      missing from the spectrum (a ghost). Each normalised as
+//      `normalisation` says.
 // Why notes rather than partials: the 3rd harmonic of every note lies a twelfth
 // (a fifth) above it, so plain FFT chroma of piano music leans a fifth up.
 //
@@ -133,6 +135,21 @@ struct ChromaConfig {
     // bass-weighted activation)), so the lowest strong note dominates the bass
     // chroma even when a chord tone above it is louder. 0 = no such weighting.
     double bassLowestEmphasis = 1.0;
+    // Audio (ChromaExtractor) only, dimensionless in [0, 1] (0 = off): ghost
+    // notes out of the bass chroma. NNLS explains a chord's upper notes
+    // (C4 G4 C5) as partials 4, 6 and 8 of a note two octaves down (C2),
+    // although nothing sounds at that note's fundamental or octave, and the
+    // lowest-note weighting then made the ghost the bass (C under E3 G4 C5
+    // in a first inversion). In the bass chroma a note's activation is
+    // scaled by min(1, m / bassFundamentalShare), m = the larger of the
+    // spectrum's magnitudes at its fundamental and at its octave, relative
+    // to the frame's largest (unwhitened log spectrum, +-1/3 semitone). The
+    // treble is unchanged. On dev score renders the bass pitch class agrees
+    // with the labelled chord's bass in 61 % of the frames whose lowest
+    // note lies in C3..B3 (33 % without), and audio majmin gains 0.010,
+    // functions 0.016 at 0.6 (0.1: +0.003, 0.2: +0.006, 0.35: +0.009,
+    // 1.0: +0.009).
+    double bassFundamentalShare = 0.6;
     // MIDI (midiChroma) only, s >= 0: in the bass chroma a note sounds on
     // for up to this long after its release, until a note at or below it,
     // or at most a whole tone above it (the bass moving on by step), begins.
