@@ -512,15 +512,15 @@ void ChromaExtractor::Impl::analyse() {
 }
 
 void ChromaExtractor::Impl::discountGhostBass() {
+    // The tuned (unwhitened) log spectrum's magnitude at a note's centre,
+    // +-1 log bin (a third of a semitone), relative to the frame's largest.
     const auto share = static_cast<float>(cfg.bassFundamentalShare);
-    if (!(share > 0.0f)) {
+    float top = 0.0f;
+    for (std::size_t j = 0; j < logBins; ++j) top = std::max(top, tuned[j]);
+    if (!(share > 0.0f) || !(top > 0.0f)) {
         std::copy(act.begin(), act.end(), bassAct.begin());
         return;
     }
-    // The tuned (unwhitened) log spectrum's magnitude at a note's centre,
-    // +-1 log bin (a third of a semitone), relative to the frame's largest.
-    float top = 0.0f;
-    for (std::size_t j = 0; j < logBins; ++j) top = std::max(top, tuned[j]);
     const auto centreBin = static_cast<std::size_t>(centre);
     const auto perSemitone = static_cast<std::size_t>(bps);
     auto magnitudeAt = [&](std::size_t note) {
@@ -532,7 +532,7 @@ void ChromaExtractor::Impl::discountGhostBass() {
         return m;
     };
     for (std::size_t a = 0; a < notes; ++a) {
-        if (act[a] <= 0.0f || profiles.bass[a] <= 0.0f || !(top > 0.0f)) {
+        if (act[a] <= 0.0f || profiles.bass[a] <= 0.0f) {
             bassAct[a] = act[a];
             continue;
         }
