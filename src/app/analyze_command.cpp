@@ -118,10 +118,12 @@ int runAnalyze(const AnalyzeOptions& o) {
         analysis = music::analyseMidi(music::readMidiFile(o.path), options);
     } else {
         ProgressBar bar("analysing", 1.0, !o.quiet);
-        const auto samples = music::readAudioFile(o.path, [&](double f) { bar.update(0.3 * f); });
+        std::string truncation;
+        const auto samples = music::readAudioFile(o.path, [&](double f) { bar.update(0.3 * f); }, &truncation);
         if (samples.empty()) throw InputError(o.path, "", "holds no audio samples");
         analysis = music::analyseAudio(samples, options, [&](double f) { bar.update(0.3 + 0.7 * f); });
         bar.finish();
+        if (!truncation.empty()) std::fprintf(stderr, "swarmpaint: warning: %s\n", truncation.c_str());
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

@@ -118,8 +118,10 @@ std::string GuiApp::installMusic(LoadedMusic music) {
     m.title = m_music->title;
     m.key = m_live ? "(listening)" : music::toString(m_music->analysis.globalKey);
     rememberRecent(m_state.scenario.recent, path);
-    if (!m_soundDevice) return "playing " + path + " (silent, off-screen)";
-    return "playing " + path + (m_player->output() == AudioPlayer::Output::Silent ? " (" + m_player->notice() + ")" : "");
+    const std::string warning = m_music->warning.empty() ? "" : "; warning: " + m_music->warning;
+    if (!m_soundDevice) return "playing " + path + " (silent, off-screen)" + warning;
+    return "playing " + path + (m_player->output() == AudioPlayer::Output::Silent ? " (" + m_player->notice() + ")" : "") +
+           warning;
 }
 
 void GuiApp::pollMusicLoad() {

@@ -49,7 +49,7 @@ LoadedMusic loadMusic(const std::string& path, const MusicLoadOptions& options,
             m.analysis = music::analyseMidi(midi, ao);
         }
     } else {
-        m.audio = music::readAudioFile(path, report("reading"));
+        m.audio = music::readAudioFile(path, report("reading"), &m.warning);
         if (options.analyse) m.analysis = music::analyseAudio(m.audio, ao, report("analysing"));
     }
     if (!options.analyse) m.analysis.duration = static_cast<double>(m.audio.size()) / music::kAnalysisRate;

@@ -156,6 +156,44 @@ void checkWavHeader(int fd, const std::string& path) {
 
 // What the file system says before aubio tries: a missing or unreadable file,
 // a directory, an empty file; and a WAV header aubio would mishandle.
+// A RIFF/WAVE file's length in s as its header announces it (the data
+// chunk's declared size over the format's bytes per second), whatever the
+// file holds: aubio reports the length of what is there for PCM, so a file
+// cut short is only seen here. 0 for anything else, and for the "unknown
+// length" sizes that streaming writers leave (0 and 0xFFFFFFFF).
+double wavAnnouncedSeconds(const std::string& path) {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) return 0.0;
+    struct Closer {
+        std::FILE* f;
+        ~Closer() { std::fclose(f); }
+    } closer{f};
+    unsigned char head[12];
+    if (std::fread(head, 1, 12, f) != 12 || std::memcmp(head, "RIFF", 4) != 0 || std::memcmp(head + 8, "WAVE", 4) != 0)
+        return 0.0;
+    auto le32 = [](const unsigned char* b) {
+        return static_cast<std::uint32_t>(b[0]) | static_cast<std::uint32_t>(b[1]) << 8 |
+               static_cast<std::uint32_t>(b[2]) << 16 | static_cast<std::uint32_t>(b[3]) << 24;
+    };
+    std::uint32_t bytesPerSecond = 0;
+    long offset = 12;
+    for (int chunks = 0; chunks < 64; ++chunks) {
+        unsigned char chunk[20];
+        if (std::fseek(f, offset, SEEK_SET) != 0 || std::fread(chunk, 1, 8, f) != 8) return 0.0;
+        const std::uint32_t size = le32(chunk + 4);
+        if (std::memcmp(chunk, "fmt ", 4) == 0 && size >= 16) {
+            // Format tag (2 bytes), channels (2), sample rate (4), then the byte rate.
+            if (std::fread(chunk + 8, 1, 12, f) != 12) return 0.0;
+            bytesPerSecond = le32(chunk + 16);
+        } else if (std::memcmp(chunk, "data", 4) == 0) {
+            if (size == 0 || size == 0xFFFFFFFFu || bytesPerSecond == 0) return 0.0;
+            return static_cast<double>(size) / bytesPerSecond;
+        }
+        offset += 8 + static_cast<long>(size) + static_cast<long>(size & 1u);
+    }
+    return 0.0;
+}
+
 void checkReadable(const std::string& path) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);   // a FIFO must not block here
     if (fd < 0) throw InputError(path, "", "cannot open audio file: " + errnoText(errno));
@@ -427,6 +465,8 @@ struct AudioFileReader::Impl {
     bool sourceDone = false;
     std::size_t sourceFrames = 0;    // frames read from the source
     std::size_t framesOut = 0;       // samples delivered by read()
+    bool reachedEnd = false;         // read() has come to the end of the file
+    double announcedSeconds = 0.0;   // s, the length the file's header announces
     std::size_t expected = 0;
 
     void pullBlock();
@@ -473,6 +513,7 @@ AudioFileReader::AudioFileReader(const std::string& path, ResampleMethod method)
     d.info.fileRate = fileRate;
     d.info.channels = static_cast<int>(channels);
     d.info.duration = static_cast<double>(aubio_source_get_duration(native.get())) / fileRate;
+    d.announcedSeconds = std::max(d.info.duration, wavAnnouncedSeconds(path));
     d.expected = static_cast<std::size_t>(std::llround(d.info.duration * kAnalysisRate));
 
     const auto analysisRate = static_cast<uint_t>(kAnalysisRate);
@@ -513,6 +554,18 @@ std::size_t AudioFileReader::framesRead() const { return m_impl->framesOut; }
 std::size_t AudioFileReader::expectedFrames() const { return m_impl->expected; }
 bool AudioFileReader::aubioResamples() const { return m_impl->aubioResamples; }
 
+std::string AudioFileReader::truncationNote() const {
+    const Impl& d = *m_impl;
+    if (!d.reachedEnd) return {};
+    const double got = static_cast<double>(d.framesOut) / kAnalysisRate;   // s
+    const double announced = d.announcedSeconds;                           // s
+    if (!(announced - got > std::max(1.0, 0.05 * announced))) return {};
+    char text[160];
+    std::snprintf(text, sizeof text, ": ends after %.1f s of the %.1f s its header announces (cut short?); using the %.1f s there",
+                  got, announced, got);
+    return d.info.path + text;
+}
+
 std::size_t AudioFileReader::read(std::span<float> out) {
     Impl& d = *m_impl;
     std::size_t written = 0;
@@ -536,10 +589,12 @@ std::size_t AudioFileReader::read(std::span<float> out) {
         }
     }
     d.framesOut += written;
+    if (written < out.size()) d.reachedEnd = true;
     return written;
 }
 
-std::vector<float> readAudioFile(const std::string& path, const std::function<void(double fraction)>& progress) {
+std::vector<float> readAudioFile(const std::string& path, const std::function<void(double fraction)>& progress,
+                                 std::string* truncation) {
     AudioFileReader reader(path);
     ProgressReporter reporter(progress, reader.expectedFrames());
     std::vector<float> samples;
@@ -554,6 +609,7 @@ std::vector<float> readAudioFile(const std::string& path, const std::function<vo
         reporter.update(samples.size());
     }
     reporter.done();
+    if (truncation) *truncation = reader.truncationNote();
     return samples;
 }
 

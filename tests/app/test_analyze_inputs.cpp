@@ -164,6 +164,9 @@ TEST(CliAnalyzeInput, WavCutInItsSamplesIsReadUpToTheCut) {
     const Result r = analyze("half.wav", dir);
     if (r.code == 0) {
         EXPECT_NEAR(shareOf(dir / "out.lab", "C:maj").second, 2.0, 0.2);
+        // ... and says so, in one line naming the file.
+        EXPECT_NE(r.err.find("warning: half.wav: ends after 2.0 s of the 4.0 s"), std::string::npos) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     } else {
         EXPECT_EQ(r.code, 2);
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;

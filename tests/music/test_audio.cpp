@@ -463,6 +463,41 @@ TEST(AudioErrors, TruncatedDataReadsWhatIsThere) {
     }
 }
 
+// A file cut short (4 s announced, 1.5 s there, at the analysis rate and at
+// 48 kHz through the resampler) is read as far as it goes, and the reader
+// says so once it has reached the end; a whole file, and a file not yet
+// read to its end, give no note.
+TEST(AudioErrors, CutShortFileIsNoted) {
+    const fs::path dir = testing::scratchDir("audio_cut_short");
+    for (const int rate : {44100, 48000}) {
+        const fs::path whole = dir / ("whole_" + std::to_string(rate) + ".wav");
+        writeWav(whole.string(), sine(rate, 440.0, 0.5, 4.0), rate);
+        const std::vector<std::uint8_t> full = fileBytes(whole);
+        const fs::path cut = dir / ("cut_" + std::to_string(rate) + ".wav");
+        writeBytes(cut, std::vector<std::uint8_t>(full.begin(), full.begin() + 44 + 2 * (3 * rate / 2)));
+        for (const fs::path& path : {whole, cut}) {
+            AudioFileReader reader(path.string());
+            Samples block(4096);
+            ASSERT_EQ(reader.read(block), block.size());
+            EXPECT_EQ(reader.truncationNote(), "") << "before the end: " << path;
+            while (reader.read(block) > 0) {
+            }
+            const std::string note = reader.truncationNote();
+            if (path == whole) {
+                EXPECT_EQ(note, "") << path;
+            } else {
+                EXPECT_NE(note.find(path.string()), std::string::npos) << note;
+                EXPECT_NE(note.find("1.5 s of the 4.0 s"), std::string::npos) << note;
+                EXPECT_EQ(note.find('\n'), std::string::npos) << note;
+            }
+        }
+        std::string viaRead;
+        const std::vector<float> samples = readAudioFile(cut.string(), {}, &viaRead);
+        EXPECT_NEAR(static_cast<double>(samples.size()), 1.5 * kAnalysisRate, 0.02 * kAnalysisRate);
+        EXPECT_FALSE(viaRead.empty());
+    }
+}
+
 TEST(AudioFormats, OtherContainersThroughSox) {
     // Only where sox is installed (it is on the development machine).
     if (std::system("command -v sox >/dev/null 2>&1") != 0) GTEST_SKIP() << "sox not installed";

@@ -21,6 +21,7 @@ struct LoadedMusic {
     bool fromMidi = false;             // analysed from MIDI notes (not audio)
     std::vector<float> audio;          // mono at music::kAnalysisRate; empty for the MIDI path
     music::Analysis analysis;
+    std::string warning;               // one line for the user (the file was cut short), "" if none
 };
 
 struct MusicLoadOptions {

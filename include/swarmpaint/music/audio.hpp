@@ -58,7 +58,8 @@ public:
     // one-line message naming the path when the file does not exist or cannot
     // be read, is empty, is not audio aubio can decode, reports zero channels
     // or a zero sample rate, or holds no samples. A truncated file (data
-    // shorter than its header says) reads as far as its data goes.
+    // shorter than its header says) reads as far as its data goes, and
+    // truncationNote() says so at the end.
     explicit AudioFileReader(const std::string& path, ResampleMethod method = ResampleMethod::Builtin);
     ~AudioFileReader();
     AudioFileReader(AudioFileReader&&) noexcept;
@@ -84,6 +85,13 @@ public:
     // (or no conversion is needed).
     bool aubioResamples() const;
 
+    // Once read() has returned 0: a one-line note naming the path when the
+    // file gave clearly fewer samples than its header announced (over 1 s and
+    // 5 % short, which a compressed format's duration estimate is not: a
+    // file cut short, e.g. by an interrupted copy); "" otherwise, also
+    // before the end.
+    std::string truncationNote() const;
+
 private:
     struct Impl;
     std::unique_ptr<Impl> m_impl;
@@ -92,8 +100,10 @@ private:
 // Reads a whole file with AudioFileReader. `progress` (if set) is called with
 // the fraction done, 0..1, non-decreasing, at most about a thousand times,
 // last with 1.
+// `truncation` (if set) receives AudioFileReader::truncationNote().
 std::vector<float> readAudioFile(const std::string& path,
-                                 const std::function<void(double fraction)>& progress = {});
+                                 const std::function<void(double fraction)>& progress = {},
+                                 std::string* truncation = nullptr);
 
 enum class WavSampleFormat {
     Pcm16,     // 16-bit signed integer PCM; samples clamped to [-1, 1], NaN written as 0
