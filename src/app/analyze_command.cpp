@@ -79,6 +79,7 @@ music::Analysis analyseStreaming(const AnalyzeOptions& o, const music::AnalysisO
     ProgressBar bar("streaming", 1.0, !o.quiet);
     music::streamFile(reader, analyzer, 4096, [&](double f) { bar.update(f); });
     bar.finish();
+    if (const std::string note = reader.truncationNote(); !note.empty()) std::fprintf(stderr, "swarmpaint: warning: %s\n", note.c_str());
     music::Analysis a;
     // The decided pieces, a chord that went on over several updates as one segment.
     for (const auto& s : analyzer.decided()) {

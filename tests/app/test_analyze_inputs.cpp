@@ -167,6 +167,9 @@ TEST(CliAnalyzeInput, WavCutInItsSamplesIsReadUpToTheCut) {
         // ... and says so, in one line naming the file.
         EXPECT_NE(r.err.find("warning: half.wav: ends after 2.0 s of the 4.0 s"), std::string::npos) << r.err;
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        const Result streamed = swarmpaint::testing::runCommand("'" SWARMPAINT_EXE "' analyze half.wav --stream --quiet", dir);
+        EXPECT_EQ(streamed.code, 0) << streamed.err;
+        EXPECT_NE(streamed.err.find("warning: half.wav: ends after 2.0 s"), std::string::npos) << streamed.err;
     } else {
         EXPECT_EQ(r.code, 2);
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
