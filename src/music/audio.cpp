@@ -133,68 +133,42 @@ std::uint32_t le32(const unsigned char* p) {
 
 // A RIFF WAVE header whose fmt chunk gives zero channels or a zero rate is
 // rejected here: aubio's libavcodec source leaks memory on the first. Anything
-// else (other formats, damaged headers) is left to aubio.
-void checkWavHeader(int fd, const std::string& path) {
+// else (other formats, damaged headers) is left to aubio. Returns the length
+// in s the header announces (the data chunk's declared size over the fmt
+// chunk's byte rate), whatever the file holds: aubio reports the length of
+// what is there for PCM, so a file cut short is only seen here. 0 for other
+// formats, damaged headers and the "unknown length" sizes streaming writers
+// leave (0 and 0xFFFFFFFF).
+double checkWavHeader(int fd, const std::string& path) {
     unsigned char riff[12];
-    if (!readAt(fd, riff, sizeof riff, 0) || std::memcmp(riff, "RIFF", 4) != 0 || std::memcmp(riff + 8, "WAVE", 4) != 0) return;
+    if (!readAt(fd, riff, sizeof riff, 0) || std::memcmp(riff, "RIFF", 4) != 0 || std::memcmp(riff + 8, "WAVE", 4) != 0) return 0.0;
+    std::uint32_t bytesPerSecond = 0;
     off_t pos = 12;
     for (int chunk = 0; chunk < 64; ++chunk) {
         unsigned char head[8];
-        if (!readAt(fd, head, sizeof head, pos)) return;
+        if (!readAt(fd, head, sizeof head, pos)) return 0.0;
         const std::uint32_t size = le32(head + 4);
         if (std::memcmp(head, "fmt ", 4) == 0) {
-            unsigned char fmt[8];
-            if (size < 16 || !readAt(fd, fmt, sizeof fmt, pos + 8)) return;
+            // Format tag (2 bytes), channels (2), sample rate (4), byte rate (4).
+            unsigned char fmt[12];
+            if (size < 16 || !readAt(fd, fmt, sizeof fmt, pos + 8)) return 0.0;
             const unsigned channels = unsigned{fmt[2]} | unsigned{fmt[3]} << 8;
             if (channels == 0) throw InputError(path, "", "WAV header gives 0 channels");
             if (le32(fmt + 4) == 0) throw InputError(path, "", "WAV header gives a sample rate of 0 Hz");
-            return;
-        }
-        pos += 8 + static_cast<off_t>(size) + static_cast<off_t>(size & 1u);
-    }
-}
-
-// What the file system says before aubio tries: a missing or unreadable file,
-// a directory, an empty file; and a WAV header aubio would mishandle.
-// A RIFF/WAVE file's length in s as its header announces it (the data
-// chunk's declared size over the format's bytes per second), whatever the
-// file holds: aubio reports the length of what is there for PCM, so a file
-// cut short is only seen here. 0 for anything else, and for the "unknown
-// length" sizes that streaming writers leave (0 and 0xFFFFFFFF).
-double wavAnnouncedSeconds(const std::string& path) {
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) return 0.0;
-    struct Closer {
-        std::FILE* f;
-        ~Closer() { std::fclose(f); }
-    } closer{f};
-    unsigned char head[12];
-    if (std::fread(head, 1, 12, f) != 12 || std::memcmp(head, "RIFF", 4) != 0 || std::memcmp(head + 8, "WAVE", 4) != 0)
-        return 0.0;
-    auto le32 = [](const unsigned char* b) {
-        return static_cast<std::uint32_t>(b[0]) | static_cast<std::uint32_t>(b[1]) << 8 |
-               static_cast<std::uint32_t>(b[2]) << 16 | static_cast<std::uint32_t>(b[3]) << 24;
-    };
-    std::uint32_t bytesPerSecond = 0;
-    long offset = 12;
-    for (int chunks = 0; chunks < 64; ++chunks) {
-        unsigned char chunk[20];
-        if (std::fseek(f, offset, SEEK_SET) != 0 || std::fread(chunk, 1, 8, f) != 8) return 0.0;
-        const std::uint32_t size = le32(chunk + 4);
-        if (std::memcmp(chunk, "fmt ", 4) == 0 && size >= 16) {
-            // Format tag (2 bytes), channels (2), sample rate (4), then the byte rate.
-            if (std::fread(chunk + 8, 1, 12, f) != 12) return 0.0;
-            bytesPerSecond = le32(chunk + 16);
-        } else if (std::memcmp(chunk, "data", 4) == 0) {
+            bytesPerSecond = le32(fmt + 8);
+        } else if (std::memcmp(head, "data", 4) == 0) {
             if (size == 0 || size == 0xFFFFFFFFu || bytesPerSecond == 0) return 0.0;
             return static_cast<double>(size) / bytesPerSecond;
         }
-        offset += 8 + static_cast<long>(size) + static_cast<long>(size & 1u);
+        pos += 8 + static_cast<off_t>(size) + static_cast<off_t>(size & 1u);
     }
     return 0.0;
 }
 
-void checkReadable(const std::string& path) {
+// What the file system says before aubio tries: a missing or unreadable file,
+// a directory, an empty file; and a WAV header aubio would mishandle.
+// Returns what checkWavHeader does (0 when it does not apply).
+double checkReadable(const std::string& path) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);   // a FIFO must not block here
     if (fd < 0) throw InputError(path, "", "cannot open audio file: " + errnoText(errno));
     struct Closer {
@@ -205,7 +179,7 @@ void checkReadable(const std::string& path) {
     if (::fstat(fd, &st) != 0) throw InputError(path, "", "cannot open audio file: " + errnoText(errno));
     if (S_ISDIR(st.st_mode)) throw InputError(path, "", "cannot open audio file: it is a directory");
     if (S_ISREG(st.st_mode) && st.st_size == 0) throw InputError(path, "", "audio file is empty");
-    if (S_ISREG(st.st_mode)) checkWavHeader(fd, path);
+    return S_ISREG(st.st_mode) ? checkWavHeader(fd, path) : 0.0;
 }
 
 // ------------------------------------------------------------ built-in resampler
@@ -497,7 +471,7 @@ void AudioFileReader::Impl::pullBlock() {
 AudioFileReader::AudioFileReader(const std::string& path, ResampleMethod method) : m_impl(std::make_unique<Impl>()) {
     Impl& d = *m_impl;
     d.info.path = path;
-    checkReadable(path);
+    const double wavSeconds = checkReadable(path);
 
     std::string errors;
     SourcePtr native = openSource(path, 0, errors);
@@ -513,7 +487,7 @@ AudioFileReader::AudioFileReader(const std::string& path, ResampleMethod method)
     d.info.fileRate = fileRate;
     d.info.channels = static_cast<int>(channels);
     d.info.duration = static_cast<double>(aubio_source_get_duration(native.get())) / fileRate;
-    d.announcedSeconds = std::max(d.info.duration, wavAnnouncedSeconds(path));
+    d.announcedSeconds = std::max(d.info.duration, wavSeconds);
     d.expected = static_cast<std::size_t>(std::llround(d.info.duration * kAnalysisRate));
 
     const auto analysisRate = static_cast<uint_t>(kAnalysisRate);
