@@ -79,7 +79,7 @@ music::Analysis analyseStreaming(const AnalyzeOptions& o, const music::AnalysisO
     ProgressBar bar("streaming", 1.0, !o.quiet);
     music::streamFile(reader, analyzer, 4096, [&](double f) { bar.update(f); });
     bar.finish();
-    if (const std::string note = reader.truncationNote(); !note.empty()) std::fprintf(stderr, "swarmpaint: warning: %s\n", note.c_str());
+    warn(reader.truncationNote());
     music::Analysis a;
     // The decided pieces, a chord that went on over several updates as one segment.
     for (const auto& s : analyzer.decided()) {
@@ -124,7 +124,7 @@ int runAnalyze(const AnalyzeOptions& o) {
         if (samples.empty()) throw InputError(o.path, "", "holds no audio samples");
         analysis = music::analyseAudio(samples, options, [&](double f) { bar.update(0.3 + 0.7 * f); });
         bar.finish();
-        if (!truncation.empty()) std::fprintf(stderr, "swarmpaint: warning: %s\n", truncation.c_str());
+        warn(truncation);
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

@@ -61,6 +61,10 @@ int runSimulate(const SimulateOptions& o) {
     return 0;
 }
 
+void warn(const std::string& text) {
+    if (!text.empty()) std::fprintf(stderr, "swarmpaint: warning: %s\n", text.c_str());
+}
+
 void requireFolderOf(const std::string& path) {
     const auto dir = std::filesystem::absolute(path).parent_path();
     std::error_code ec;

@@ -64,6 +64,9 @@ bool looksLikeMidi(const std::string& path);
 // into does not exist: checked before a long job, never after it.
 void requireFolderOf(const std::string& path);
 
+// "swarmpaint: warning: TEXT" on stderr, one line; nothing for an empty text.
+void warn(const std::string& text);
+
 }  // namespace swarmpaint::app
 
 namespace swarmpaint::app {

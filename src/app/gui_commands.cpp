@@ -101,7 +101,7 @@ int runGui(const GuiOptions& o) {
     if (paths) {
         std::string warning;
         settings = loadSettings(paths->settings, o.config.has_value(), &warning);
-        if (!warning.empty()) std::fprintf(stderr, "swarmpaint: warning: %s\n", warning.c_str());
+        warn(warning);
     }
 
     // No callback yet: a failed start is reported in the one error line below.
@@ -244,7 +244,7 @@ int runGui(const GuiOptions& o) {
     glfwTerminate();
     if (paths && !o.benchFrames) {
         std::string error;
-        if (!saveSettings(paths->settings, settings, &error)) std::fprintf(stderr, "swarmpaint: warning: %s\n", error.c_str());
+        if (!saveSettings(paths->settings, settings, &error)) warn(error);
     }
     return exitCode;
 }

@@ -42,7 +42,7 @@ LoadedMusic loadWithProgress(const MusicPaintOptions& o) {
     });
     if (bar) bar->finish();
     if (m.analysis.duration <= 0.0) throw InputError(o.musicPath, "", "the music is empty (0 s)");
-    if (!m.warning.empty()) std::fprintf(stderr, "swarmpaint: warning: %s\n", m.warning.c_str());
+    warn(m.warning);
     return m;
 }
 
