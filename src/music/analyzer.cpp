@@ -41,7 +41,8 @@ std::vector<ChordSegment> decode(const ChordModel& model, const MusicFeatures& f
         const auto bounds = spanBoundaries(f.beats, f.duration, o.beatSubdivisions, o.maxSpanSeconds);
         auto spans = poolChroma(frames, bounds);
         attachSpanKeys(spans, f, localKeys, o);
-        return o.online ? decodeChordSpansOnline(model, spans, o.lagSeconds) : decodeChordSpans(model, spans);
+        if (o.online) return decodeChordSpansOnline(model, spans, o.lagSeconds);
+        return o.posteriorDecoding ? decodeChordSpansPosterior(model, spans) : decodeChordSpans(model, spans);
     }
     if (!o.online) return decodeChords(model, frames);
     const int lag = static_cast<int>(std::lround(o.lagSeconds * kAnalysisRate / kHop));

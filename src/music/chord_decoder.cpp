@@ -505,6 +505,150 @@ std::vector<ChordSegment> decodeChordSpans(const ChordModel& model, std::span<co
     return spanSegments(model, spans, path);
 }
 
+namespace {
+
+// log(exp(a) + exp(b)).
+double logAdd(double a, double b) {
+    if (a == kNegInf) return b;
+    if (b == kNegInf) return a;
+    return a > b ? a + std::log1p(std::exp(b - a)) : b + std::log1p(std::exp(a - b));
+}
+
+// Root-motion bonus of a change between root groups (N, group 12, takes and gives none).
+double groupMotion(const ChordModel& model, std::size_t from, std::size_t to) {
+    return from < 12 && to < 12 ? model.motionBonus(static_cast<int>((to + 12 - from) % 12)) : 0.0;
+}
+
+// Triad class of a chord, what the majmin comparison sees: 0 maj, 1 min,
+// 2 dim, 3 aug, 4 sus, 5 N.
+std::size_t triadClass(const Chord& c) {
+    if (c.isNoChord()) return 5;
+    const PitchClassMask m = qualityIntervals(c.quality);
+    const bool minorThird = m & (1u << 3), majorThird = m & (1u << 4), fifth = m & (1u << 7);
+    if (majorThird && fifth) return 0;
+    if (minorThird && fifth) return 1;
+    if (minorThird && (m & (1u << 6))) return 2;
+    if (majorThird && (m & (1u << 8))) return 3;
+    return 4;
+}
+
+}  // namespace
+
+std::vector<double> chordSpanPosteriors(const ChordModel& model, std::span<const ChromaSpan> spans) {
+    const std::size_t n = model.stateCount();
+    const std::size_t t = spans.size();
+    std::vector<double> post(n * t);
+    if (t == 0) return post;
+    // Forward: post[k][s] holds log alpha, the summed weight of every path
+    // ending in s at span k (shifted so that its largest value is 0). Moves
+    // are summed per root group, as viterbiStep maximises over them.
+    std::vector<double> emit(n);
+    spanEmissions(model, spans[0], emit);
+    for (std::size_t s = 0; s < n; ++s) post[s] = emit[s] + model.logPrior(s);
+    std::array<double, 13> group{}, moves{};
+    auto shift = [](double* v, std::size_t count) {
+        const double top = *std::max_element(v, v + count);
+        for (std::size_t s = 0; s < count; ++s) v[s] -= top;
+    };
+    shift(post.data(), n);
+    for (std::size_t k = 1; k < t; ++k) {
+        spanEmissions(model, spans[k], emit);
+        const auto [stay, leave] = spanTransition(model, spans[k].end - spans[k].start);
+        const double* prev = &post[(k - 1) * n];
+        double* cur = &post[k * n];
+        group.fill(kNegInf);
+        for (std::size_t s = 0; s < n; ++s) group[model.rootGroup(s)] = logAdd(group[model.rootGroup(s)], prev[s]);
+        for (std::size_t to = 0; to < 13; ++to) {
+            moves[to] = kNegInf;
+            for (std::size_t from = 0; from < 13; ++from) moves[to] = logAdd(moves[to], group[from] + groupMotion(model, from, to));
+        }
+        for (std::size_t s = 0; s < n; ++s) {
+            cur[s] = emit[s] + logAdd(prev[s] + stay, leave + model.logPrior(s) + moves[model.rootGroup(s)]);
+        }
+        shift(cur, n);
+    }
+    // Backward: beta[s], the weight of what follows span k given s there;
+    // alpha x beta normalised is the posterior.
+    std::vector<double> beta(n, 0.0), ahead(n);
+    auto normalise = [&](std::size_t k) {
+        double* p = &post[k * n];
+        double top = kNegInf;
+        for (std::size_t s = 0; s < n; ++s) {
+            p[s] += beta[s];
+            top = std::max(top, p[s]);
+        }
+        double sum = 0.0;
+        for (std::size_t s = 0; s < n; ++s) sum += (p[s] = std::exp(p[s] - top));
+        for (std::size_t s = 0; s < n; ++s) p[s] /= sum;
+    };
+    normalise(t - 1);
+    for (std::size_t k = t - 1; k > 0; --k) {
+        spanEmissions(model, spans[k], emit);
+        const auto [stay, leave] = spanTransition(model, spans[k].end - spans[k].start);
+        group.fill(kNegInf);
+        for (std::size_t s = 0; s < n; ++s) {
+            ahead[s] = emit[s] + beta[s];
+            group[model.rootGroup(s)] = logAdd(group[model.rootGroup(s)], model.logPrior(s) + ahead[s]);
+        }
+        for (std::size_t from = 0; from < 13; ++from) {
+            moves[from] = kNegInf;
+            for (std::size_t to = 0; to < 13; ++to) moves[from] = logAdd(moves[from], group[to] + groupMotion(model, from, to));
+        }
+        for (std::size_t s = 0; s < n; ++s) beta[s] = logAdd(stay + ahead[s], leave + moves[model.rootGroup(s)]);
+        shift(beta.data(), n);
+        normalise(k - 1);
+    }
+    return post;
+}
+
+std::vector<ChordSegment> decodeChordSpansPosterior(const ChordModel& model, std::span<const ChromaSpan> spans) {
+    const std::size_t n = model.stateCount();
+    const std::size_t t = spans.size();
+    if (t == 0) return {};
+    const std::vector<double> post = chordSpanPosteriors(model, spans);
+    std::vector<std::size_t> triad(n);
+    for (std::size_t s = 0; s < n; ++s) triad[s] = model.rootGroup(s) * 6 + triadClass(model.chord(s));
+    std::vector<std::size_t> path(t);
+    std::vector<double> chosen(t);   // posterior of the chosen root and triad
+    for (std::size_t k = 0; k < t; ++k) {
+        const double* p = &post[k * n];
+        std::array<double, 13 * 6> byTriad{};
+        for (std::size_t s = 0; s < n; ++s) byTriad[triad[s]] += p[s];
+        const auto bestTriad = static_cast<std::size_t>(std::max_element(byTriad.begin(), byTriad.end()) - byTriad.begin());
+        std::array<double, 16> byQuality{};
+        for (std::size_t s = 0; s < n; ++s) {
+            if (triad[s] == bestTriad) byQuality[static_cast<std::size_t>(model.chord(s).quality)] += p[s];
+        }
+        const auto bestQuality = static_cast<ChordQuality>(std::max_element(byQuality.begin(), byQuality.end()) - byQuality.begin());
+        std::size_t best = n;
+        for (std::size_t s = 0; s < n; ++s) {
+            if (triad[s] == bestTriad && model.chord(s).quality == bestQuality && (best == n || p[s] > p[best])) best = s;
+        }
+        path[k] = best;
+        chosen[k] = byTriad[bestTriad];
+    }
+    // Segments of equal states; confidence: the chosen root and triad's
+    // posterior, averaged over the segment's time.
+    std::vector<ChordSegment> out;
+    std::size_t start = 0;
+    double conf = 0.0, weight = 0.0;
+    for (std::size_t k = 0; k < t; ++k) {
+        const double d = spans[k].end - spans[k].start;
+        conf += d * chosen[k];
+        weight += d;
+        if (k + 1 < t && path[k + 1] == path[start]) continue;
+        ChordSegment seg;
+        seg.start = spans[start].start;
+        seg.end = spans[k].end;
+        seg.chord = model.chord(path[start]);
+        seg.confidence = weight > 0.0 ? std::clamp(conf / weight, 0.0, 1.0) : 0.0;
+        out.push_back(seg);
+        start = k + 1;
+        conf = weight = 0.0;
+    }
+    return out;
+}
+
 OnlineSpanDecoder::OnlineSpanDecoder(const ChordModel& model, double lagSeconds)
     : m_model(model), m_lag(std::max(0.0, lagSeconds)) {
     const std::size_t n = model.stateCount();

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -374,6 +375,148 @@ TEST(ChordSpans, BDFWithoutGIsTheLeadingToneTriad) {
     const auto other = decodeChordSpans(ChordModel(rootless), spans);
     ASSERT_EQ(other.size(), 1u);
     EXPECT_EQ(toHarte(other.front().chord), "G:7/3");
+}
+
+// What chordSpanPosteriors must equal: every path's weight written out and
+// summed, exp(emissions + entry prior + transitions), with the transition
+// from state a to b over a span of d s being
+//   [a = b] exp(-d / L) + (1 - exp(-d / L)) prior(b) exp(root motion bonus).
+std::vector<double> enumeratedPosteriors(const ChordModel& model, const std::vector<ChromaSpan>& spans) {
+    const std::size_t n = model.stateCount(), t = spans.size();
+    std::vector<std::vector<double>> emit(t, std::vector<double>(n));
+    for (std::size_t k = 0; k < t; ++k) {
+        model.emissions(spans[k].chroma, emit[k]);
+        const double w = std::pow(static_cast<double>(spans[k].frames), model.config().spanEvidenceExponent);
+        for (std::size_t s = 0; s < n; ++s) {
+            const double bias = spans[k].key >= 0 ? static_cast<double>(model.keyBias(spans[k].key)[s]) : 0.0;
+            emit[k][s] = w * (emit[k][s] + bias);
+        }
+    }
+    auto transition = [&](std::size_t k, std::size_t a, std::size_t b) {
+        const double x = (spans[k].end - spans[k].start) / model.config().meanChordSeconds;
+        const std::size_t ga = model.rootGroup(a), gb = model.rootGroup(b);
+        const double bonus = ga < 12 && gb < 12 ? model.motionBonus(static_cast<int>((gb + 12 - ga) % 12)) : 0.0;
+        return (a == b ? std::exp(-x) : 0.0) + -std::expm1(-x) * std::exp(model.logPrior(b) + bonus);
+    };
+    std::vector<double> post(n * t, 0.0);
+    double total = 0.0;
+    // The largest log weight, to keep exp() in range.
+    double top = -1e300;
+    for (std::size_t k = 0; k < t; ++k) top = std::max(top, *std::max_element(emit[k].begin(), emit[k].end()));
+    std::vector<std::size_t> path(t, 0);
+    while (true) {
+        double w = std::exp(model.logPrior(path[0]) + emit[0][path[0]] - top);
+        for (std::size_t k = 1; k < t; ++k) w *= transition(k, path[k - 1], path[k]) * std::exp(emit[k][path[k]] - top);
+        total += w;
+        for (std::size_t k = 0; k < t; ++k) post[k * n + path[k]] += w;
+        std::size_t k = 0;
+        while (k < t && ++path[k] == n) path[k++] = 0;
+        if (k == t) break;
+    }
+    for (double& v : post) v /= total;
+    return post;
+}
+
+ChromaSpan spanOf(const Chord& c, double start, double end, int frames, float noise, unsigned seed) {
+    std::mt19937 rng(seed);
+    const ChromaFrame f = chordFrame(c, 0.5 * (start + end), noise, rng);
+    ChromaSpan s;
+    s.start = start;
+    s.end = end;
+    s.chroma = f;
+    s.frames = frames;
+    return s;
+}
+
+TEST(ChordPosteriors, EqualTheSumOverEveryPath) {
+    // A small vocabulary (N and 24 triads), three spans of different lengths,
+    // weights and keys: 25^3 paths written out.
+    ChordModelConfig small;
+    small.qualities = {ChordQuality::Maj, ChordQuality::Min};
+    small.inversions = false;
+    const ChordModel model(small);
+    std::vector<ChromaSpan> spans{spanOf(makeChord(7, ChordQuality::Maj), 0.0, 0.4, 3, 0.9f, 1),
+                                  spanOf(makeChord(0, ChordQuality::Maj), 0.4, 0.7, 2, 1.2f, 2),
+                                  spanOf(makeChord(9, ChordQuality::Min), 0.7, 1.5, 5, 1.5f, 3)};
+    spans[1].key = 0;   // C major context on the middle span
+    const auto expected = enumeratedPosteriors(model, spans);
+    const auto got = chordSpanPosteriors(model, spans);
+    ASSERT_EQ(got.size(), expected.size());
+    for (std::size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], expected[i], 1e-9) << i;
+    // The full vocabulary (every quality and inversion), two spans: n^2 paths.
+    const ChordModel full;
+    const std::vector<ChromaSpan> two{spanOf(makeChord(2, ChordQuality::Min7), 0.0, 0.5, 4, 1.0f, 4),
+                                      spanOf(makeChord(7, ChordQuality::Dom7), 0.5, 1.0, 4, 1.0f, 5)};
+    const auto expectedFull = enumeratedPosteriors(full, two);
+    const auto gotFull = chordSpanPosteriors(full, two);
+    double sum0 = 0.0;
+    for (std::size_t i = 0; i < gotFull.size(); ++i) {
+        EXPECT_NEAR(gotFull[i], expectedFull[i], 1e-9) << i;
+        if (i < full.stateCount()) sum0 += gotFull[i];
+    }
+    EXPECT_NEAR(sum0, 1.0, 1e-12);
+}
+
+TEST(ChordPosteriors, ReadingsOfOneHarmonyPoolTheirEvidence) {
+    // C D E G B and a weak F over a bass split between C and G. C:maj is the
+    // single likeliest state, but the readings of G (G, G7, G/B, G/D ...)
+    // together hold more of the posterior, so the posterior decoder says G.
+    const ChordModel model;
+    ChromaSpan span;
+    span.start = 0.0;
+    span.end = 0.5;
+    span.frames = 4;
+    span.chroma.energy = 1.0f;
+    span.chroma.treble = {1.0f, 0, 1.0f, 0, 1.0f, 0.4f, 0, 1.0f, 0, 0, 0, 1.0f};
+    span.chroma.bass[0] = 1.0f;
+    span.chroma.bass[7] = 1.0f;
+    const std::vector<ChromaSpan> spans{span};
+    const auto viterbi = decodeChordSpans(model, spans);
+    const auto posterior = decodeChordSpansPosterior(model, spans);
+    ASSERT_EQ(viterbi.size(), 1u);
+    ASSERT_EQ(posterior.size(), 1u);
+    EXPECT_EQ(viterbi[0].chord.root, 0);
+    EXPECT_EQ(posterior[0].chord.root, 7);
+    // The pooled masses, from the posteriors themselves.
+    const auto p = chordSpanPosteriors(model, spans);
+    double onG = 0.0, onC = 0.0;
+    for (std::size_t s = 0; s < model.stateCount(); ++s) {
+        const Chord& c = model.chord(s);
+        const bool majorTriad = (qualityIntervals(c.quality) & 0b10010000u) == 0b10010000u;   // 3rd and 5th
+        if (c.root == 7 && majorTriad) onG += p[s];
+        if (c.root == 0 && majorTriad) onC += p[s];
+    }
+    EXPECT_GT(onG, onC);
+    EXPECT_NEAR(posterior[0].confidence, onG, 1e-9);
+}
+
+TEST(ChordPosteriors, DecoderGetsCleanChordsRightAndKnowsWhenItIsUnsure) {
+    const ChordModel model(evenSevenths());
+    const Piece p = progression(allChords(), 1.0, 0.6, 11);
+    const auto spans = poolChroma(p.frames, spanBoundaries(beatsOf(p, 1.0), p.frames.back().time + kHop, 2, 0.5));
+    const auto segs = decodeChordSpansPosterior(model, spans);
+    // As good as the Viterbi path on the same noise (tolerance 0.02).
+    EXPECT_GE(frameAccuracy(segs, p), frameAccuracy(decodeChordSpans(model, spans), p) - 0.02);
+    EXPECT_GE(frameAccuracy(segs, p), 0.93);
+    double sure = 0.0, time = 0.0;
+    for (const auto& s : segs) {
+        EXPECT_GE(s.confidence, 0.0);
+        EXPECT_LE(s.confidence, 1.0);
+        sure += (s.end - s.start) * s.confidence;
+        time += s.end - s.start;
+    }
+    EXPECT_GT(sure / time, 0.9);   // clean chords a second each: sure of nearly all
+    // The span above that two harmonies share: far from sure.
+    ChromaSpan mixed;
+    mixed.start = 0.0;
+    mixed.end = 0.5;
+    mixed.frames = 4;
+    mixed.chroma.energy = 1.0f;
+    mixed.chroma.treble = {1.0f, 0, 1.0f, 0, 1.0f, 0.4f, 0, 1.0f, 0, 0, 0, 1.0f};
+    mixed.chroma.bass[0] = mixed.chroma.bass[7] = 1.0f;
+    const auto unsure = decodeChordSpansPosterior(model, std::vector<ChromaSpan>{mixed});
+    ASSERT_EQ(unsure.size(), 1u);
+    EXPECT_LT(unsure[0].confidence, 0.6);
 }
 
 TEST(ChordSegments, ChordsHoldThroughRests) {

@@ -160,7 +160,10 @@ struct ChordSegment {
     double start = 0.0;        // s
     double end = 0.0;          // s
     Chord chord;
-    double confidence = 0.0;   // [0, 1]: mean posterior-like margin of the chosen chord
+    // [0, 1]. decodeChordSpansPosterior: the posterior of the segment's root
+    // and triad. The Viterbi decoders: the mean emission posterior of the
+    // chosen chord under flat priors (evidence alone, without context).
+    double confidence = 0.0;
 };
 
 // Offline: the most likely chord sequence of a whole piece, as segments.
@@ -195,6 +198,21 @@ std::vector<double> spanBoundaries(std::span<const double> beats, double duratio
 
 // Offline Viterbi over spans.
 std::vector<ChordSegment> decodeChordSpans(const ChordModel& model, std::span<const ChromaSpan> spans);
+
+// Posterior probability of every state in every span (forward-backward over
+// the same model decodeChordSpans maximises), span-major: value k * n + s for
+// span k and state s (n = model.stateCount()). Each span's values sum to 1.
+std::vector<double> chordSpanPosteriors(const ChordModel& model, std::span<const ChromaSpan> spans);
+
+// Offline, span by span the reading most likely to be right rather than the
+// single most likely sequence (minimum Bayes risk for the majmin comparison
+// of chord labels): per span the root and triad (major, minor, diminished,
+// augmented, suspended, or N) with the largest summed posterior, within it
+// the quality (the triad, a sixth or a seventh chord) with the largest, then
+// its likeliest bass. So G, G7 and G/B, three readings of one harmony, pool
+// their evidence against a C/G that is likelier than each alone. A segment's
+// confidence is the posterior of its root and triad, averaged over its time.
+std::vector<ChordSegment> decodeChordSpansPosterior(const ChordModel& model, std::span<const ChromaSpan> spans);
 
 // Causal fixed-lag Viterbi over spans: span i is decided once a span ending
 // at or after spans[i].end + lagSeconds has arrived (so a decision comes at
