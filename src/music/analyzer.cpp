@@ -157,13 +157,14 @@ Analysis analyseFrames(const MusicFeatures& f, const AnalysisOptions& options) {
 
 }  // namespace
 
-double chooseBeatLevel(double trackedBpm, double medianChordSeconds, double onsetsPerSecond, const BeatLevelConfig& c) {
+double chooseBeatLevel(double trackedBpm, double medianChordSeconds, double onsetsPerSecond, const BeatLevelConfig& c,
+                       bool threeTatums) {
     if (!(trackedBpm > 0.0)) return 0.0;
     const double factors[] = {0.25, 1.0 / 3.0, 0.5, 1.0, 2.0, 3.0};
     double best = trackedBpm, bestScore = -1e300;
     for (double f : factors) {
         const double bpm = trackedBpm * f;
-        if (bpm < 20.0 || bpm > 300.0) continue;
+        if (bpm < 20.0 || bpm > 300.0 || (threeTatums && f == 2.0)) continue;
         const bool ternary = f == 3.0 || f == 1.0 / 3.0;
         if (ternary && c.ternaryPenalty >= 1e3) continue;
         // Prior on beat tempi: log-normal around priorBpm.
@@ -189,6 +190,27 @@ double chooseBeatLevel(double trackedBpm, double medianChordSeconds, double onse
         }
     }
     return best;
+}
+
+double ternaryGrouping(const std::vector<AnalysedSegment>& segments, double trackedBpm, int* counted) {
+    int threes = 0, twos = 0, sixes = 0;
+    if (trackedBpm > 0.0) {
+        const double half = 30.0 / trackedBpm;   // s
+        for (std::size_t i = 2; i < segments.size(); ++i) {
+            const double units = (segments[i].start - segments[i - 1].start) / half;
+            const double whole = std::round(units);
+            if (std::abs(units - whole) > 0.25 || whole < 2.0 || whole > 12.0) continue;
+            const int n = static_cast<int>(whole);
+            if (n == 3 || n == 9) ++threes;
+            if (n == 2 || n == 4 || n == 8 || n == 10) ++twos;
+            if (n == 6 || n == 12) ++sixes;
+        }
+    }
+    if (counted) *counted = threes + twos;
+    // Changes every bar of three tracked beats (6 half-beats) outnumbering
+    // the 3s: the tracker is on the beat of a triple metre, not on two thirds of it.
+    if (sixes > threes) return 0.0;
+    return (threes + 0.5) / (twos + 0.5);
 }
 
 double onsetDensity(std::span<const float> envelope, double rate) {
@@ -409,7 +431,16 @@ Analysis analyseFeatures(const MusicFeatures& features, const AnalysisOptions& o
     const double density = features.onsetsPerSecond > 0.0 ? features.onsetsPerSecond
                            : haveEnvelope ? onsetDensity(features.onsetEnvelope, features.onsetRate)
                                           : 0.0;
-    a.tempoBpm = chooseBeatLevel(tempo.bpm, medianChordSeconds(a.segments), density, options.beatLevel);
+    double trackedBpm = tempo.bpm;
+    const BeatLevelConfig& level = options.beatLevel;
+    bool threeTatums = false;
+    if (level.ternaryChangeRatio > 0.0) {
+        int counted = 0;
+        const double ratio = ternaryGrouping(a.segments, trackedBpm, &counted);
+        threeTatums = counted >= level.ternaryMinChanges && ratio > level.ternaryChangeRatio;
+        if (threeTatums) trackedBpm *= 2.0 / 3.0;
+    }
+    a.tempoBpm = chooseBeatLevel(trackedBpm, medianChordSeconds(a.segments), density, level, threeTatums);
     const double scale = tempo.bpm > 0.0 ? a.tempoBpm / tempo.bpm : 1.0;
     for (const auto& [t, bpm] : tempo.curve) a.tempoCurve.emplace_back(t, bpm * scale);
     return a;

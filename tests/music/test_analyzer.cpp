@@ -278,6 +278,57 @@ TEST(BeatLevel, TheSurfaceRhythmTellsATatumFromABeat) {
     EXPECT_NEAR(chooseBeatLevel(128.0, 1.9, 2.0, off), 128.0, 1e-9);
 }
 
+TEST(BeatLevel, HarmonyInThreesTellsA68FromA24) {
+    // Chord changes at the given times (s) as analysed segments.
+    auto segments = [](const std::vector<double>& starts) {
+        std::vector<AnalysedSegment> out;
+        for (std::size_t i = 0; i < starts.size(); ++i) {
+            AnalysedSegment s;
+            s.start = starts[i];
+            s.end = i + 1 < starts.size() ? starts[i + 1] : starts[i] + 1.0;
+            s.chord = makeChord(static_cast<int>(i * 7 % 12), ChordQuality::Maj);
+            out.push_back(s);
+        }
+        return out;
+    };
+    // Tracked at 150 (quarters of 0.4 s; half-beats, the eighths, 0.2 s).
+    // A 6/8 at 100 dotted quarters: harmony changes after 3 or 9 eighths,
+    // now and then after a whole bar of 6, with the detector's jitter.
+    const double eighth = 30.0 / 150.0;
+    std::vector<double> sixEight{0.0};
+    const int pattern68[] = {3, 3, 6, 9, 3, 3, 3, 9, 6, 3};
+    for (int r = 0; r < 4; ++r) {
+        for (int n : pattern68) sixEight.push_back(sixEight.back() + n * eighth + (r % 2 ? 0.02 : -0.02));
+    }
+    int counted = 0;
+    const double ternary = ternaryGrouping(segments(sixEight), 150.0, &counted);
+    EXPECT_GT(ternary, 5.0);
+    EXPECT_EQ(counted, 31);   // 40 intervals, 8 of them bars; the first segment's start begins the piece, no change
+    // A 2/4 at 150 changing after 2, 4 or 8 eighths: duple.
+    std::vector<double> twoFour{0.0};
+    const int pattern24[] = {4, 2, 2, 8, 4, 4, 2, 2};
+    for (int r = 0; r < 4; ++r) {
+        for (int n : pattern24) twoFour.push_back(twoFour.back() + n * eighth);
+    }
+    EXPECT_LT(ternaryGrouping(segments(twoFour), 150.0), 0.1);
+    // A 3/4 tracked on its quarter, harmony changing every bar (6 eighths) with
+    // a few changes after a dotted quarter: the tracker is on the beat.
+    std::vector<double> threeFour{0.0};
+    const int pattern34[] = {6, 6, 3, 3, 6, 6, 12, 6};
+    for (int r = 0; r < 4; ++r) {
+        for (int n : pattern34) threeFour.push_back(threeFour.back() + n * eighth);
+    }
+    EXPECT_EQ(ternaryGrouping(segments(threeFour), 150.0), 0.0);
+    // Levels from a beat of three tatums (100 = 2/3 of 150): never twice it
+    // (200, a beat of one and a half eighths); the dotted quarter stays.
+    const double fromThree = chooseBeatLevel(100.0, 0.8, 0.0, {}, true);
+    EXPECT_NEAR(fromThree, 100.0, 1e-9);
+    BeatLevelConfig fast;
+    fast.priorBpm = 200.0;   // a prior that would pick 200 among plain levels
+    EXPECT_NEAR(chooseBeatLevel(100.0, 0.8, 0.0, fast), 200.0, 1e-9);
+    EXPECT_NE(chooseBeatLevel(100.0, 0.8, 0.0, fast, true), 200.0);
+}
+
 TEST(BeatLevel, OnsetDensityCountsThePeaksOfAnEnvelope) {
     // An envelope at 86 values/s: 5 onsets/s (decaying bumps) over a noisy
     // floor, 60 s. Tolerance 3 %: the peak test must neither miss bumps nor

@@ -38,6 +38,14 @@ struct BeatLevelConfig {
     // prelude in running sixteenths has four to its beat, a minuet two)...
     double onsetsPerBeat = 2.0;
     double onsetOctaves = 0.2;        // ... by a log-normal flank this many octaves wide (0: not used)
+    // Harmony in threes: when more of the times between chord changes are
+    // odd multiples of three half-periods of the tracked beat than even
+    // numbers of them off the multiples of three (ternaryGrouping() above
+    // this), the beat holds three of the tracked half-beats: the tracker
+    // counted a 6/8 in quarters or a triplet Andante in twos, and the level
+    // is chosen from 2/3 of its tempo. 0 = never.
+    double ternaryChangeRatio = 1.5;
+    int ternaryMinChanges = 16;       // counted intervals needed before the ratio is trusted
 };
 
 struct AnalysisOptions {
@@ -175,8 +183,21 @@ Analysis analyseMidi(const MidiFile& midi, const AnalysisOptions& options = {});
 // 2, 3) most plausible as the beat, given the median time between chord
 // changes (harmony moves once or twice a bar, rarely faster than the beat)
 // and the note onsets per second (a beat holds a few notes; 0 = not known).
+// With `threeTatums`, trackedBpm is that of a beat of three tatums (2/3 of
+// the tracker's tempo, see ternaryChangeRatio), and twice it (a beat of one
+// and a half tatums) is no candidate.
 double chooseBeatLevel(double trackedBpm, double medianChordSeconds, double onsetsPerSecond = 0.0,
-                       const BeatLevelConfig& config = {});
+                       const BeatLevelConfig& config = {}, bool threeTatums = false);
+// How much the harmony groups the tracked beat's halves in threes: the times
+// between consecutive chord changes (segment starts, N included), in half
+// periods of `trackedBpm`, rounded when within a quarter of a whole number
+// from 2 to 12; returns (3s and 9s + 0.5) / (2s, 4s, 8s and 10s + 0.5), or 0
+// when 6s and 12s (a bar of three tracked beats) outnumber the 3s and 9s,
+// and sets `counted` (when given) to how many intervals were 3s, 9s, 2s, 4s,
+// 8s or 10s. Duple metres with the tracker on the beat change harmony after
+// 2, 4 or 8 half-beats; a 6/8 tracked in quarters changes after 3 or 9.
+double ternaryGrouping(const std::vector<AnalysedSegment>& segments, double trackedBpm, int* counted = nullptr);
+
 // Onsets per second in an onset envelope (`rate` values per second): its
 // local maxima (within +-35 ms) over twice the mean of the second around
 // them. Measured on the dev renders against their MIDI: the median piece
