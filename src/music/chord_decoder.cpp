@@ -459,23 +459,32 @@ std::pair<double, double> spanTransition(const ChordModel& model, double seconds
     return {-x, std::log(-std::expm1(-x))};
 }
 
+// Segments of equal states along `path`. A segment's confidence is the
+// time-weighted mean of its spans' `spanConfidence`, or when that is empty
+// of the chosen state's emission posterior under flat priors.
 std::vector<ChordSegment> spanSegments(const ChordModel& model, std::span<const ChromaSpan> spans,
-                                       std::span<const std::size_t> path) {
+                                       std::span<const std::size_t> path, std::span<const double> spanConfidence = {}) {
     std::vector<ChordSegment> out;
     std::vector<double> emit(model.stateCount());
     std::size_t start = 0;
     double conf = 0.0, weight = 0.0;
     for (std::size_t i = 0; i < spans.size(); ++i) {
-        model.emissions(spans[i].chroma, emit);
+        double c = 0.0;
+        if (spanConfidence.empty()) {
+            model.emissions(spans[i].chroma, emit);
+            c = framePosterior(emit, path[i]);
+        } else {
+            c = spanConfidence[i];
+        }
         const double d = spans[i].end - spans[i].start;
-        conf += d * framePosterior(emit, path[i]);
+        conf += d * c;
         weight += d;
         if (i + 1 < spans.size() && path[i + 1] == path[start]) continue;
         ChordSegment seg;
         seg.start = spans[start].start;
         seg.end = spans[i].end;
         seg.chord = model.chord(path[start]);
-        seg.confidence = weight > 0.0 ? conf / weight : 0.0;
+        seg.confidence = weight > 0.0 ? std::clamp(conf / weight, 0.0, 1.0) : 0.0;
         out.push_back(seg);
         start = i + 1;
         conf = weight = 0.0;
@@ -627,26 +636,7 @@ std::vector<ChordSegment> decodeChordSpansPosterior(const ChordModel& model, std
         path[k] = best;
         chosen[k] = byTriad[bestTriad];
     }
-    // Segments of equal states; confidence: the chosen root and triad's
-    // posterior, averaged over the segment's time.
-    std::vector<ChordSegment> out;
-    std::size_t start = 0;
-    double conf = 0.0, weight = 0.0;
-    for (std::size_t k = 0; k < t; ++k) {
-        const double d = spans[k].end - spans[k].start;
-        conf += d * chosen[k];
-        weight += d;
-        if (k + 1 < t && path[k + 1] == path[start]) continue;
-        ChordSegment seg;
-        seg.start = spans[start].start;
-        seg.end = spans[k].end;
-        seg.chord = model.chord(path[start]);
-        seg.confidence = weight > 0.0 ? std::clamp(conf / weight, 0.0, 1.0) : 0.0;
-        out.push_back(seg);
-        start = k + 1;
-        conf = weight = 0.0;
-    }
-    return out;
+    return spanSegments(model, spans, path, chosen);
 }
 
 OnlineSpanDecoder::OnlineSpanDecoder(const ChordModel& model, double lagSeconds)
