@@ -64,6 +64,10 @@ ChordModel::ChordModel(const ChordModelConfig& config) : m_config(config) {
     SP_ASSERT(config.bassFloor > 0.0 && config.bassFloor < 1.0, "bassFloor in (0, 1)");
     SP_ASSERT(config.meanChordSeconds > config.frameSeconds, "chords last longer than a frame");
     SP_ASSERT(config.noChordFlatHigh > config.noChordFlatLow, "flatness range increasing");
+    // A root-motion bonus, not a penalty: the Viterbi step may let a move in
+    // from the best state without it, which only agrees with the posterior
+    // decoder's sum over every move when no move is worse than that.
+    SP_ASSERT(config.fallingFifthBonus >= 0.0 && config.risingFifthBonus >= 0.0, "root-motion bonuses >= 0");
     std::vector<double> prior;
     m_chords.push_back(Chord{});   // N
     prior.push_back(config.otherPrior);
@@ -552,7 +556,15 @@ std::vector<double> chordSpanPosteriors(const ChordModel& model, std::span<const
     // ending in s at span k (shifted so that its largest value is 0). Moves
     // are summed per root group, as viterbiStep maximises over them.
     std::vector<double> emit(n);
-    spanEmissions(model, spans[0], emit);
+    // Evidence of span k. Non-finite chroma (NaN, inf from a caller's bug)
+    // makes every state equally unlikely rather than poisoning the sums.
+    auto evidence = [&](std::size_t k) {
+        spanEmissions(model, spans[k], emit);
+        for (double& v : emit) {
+            if (!std::isfinite(v)) v = -1e30;
+        }
+    };
+    evidence(0);
     for (std::size_t s = 0; s < n; ++s) post[s] = emit[s] + model.logPrior(s);
     std::array<double, 13> group{}, moves{};
     auto shift = [](double* v, std::size_t count) {
@@ -561,7 +573,7 @@ std::vector<double> chordSpanPosteriors(const ChordModel& model, std::span<const
     };
     shift(post.data(), n);
     for (std::size_t k = 1; k < t; ++k) {
-        spanEmissions(model, spans[k], emit);
+        evidence(k);
         const auto [stay, leave] = spanTransition(model, spans[k].end - spans[k].start);
         const double* prev = &post[(k - 1) * n];
         double* cur = &post[k * n];
@@ -592,7 +604,7 @@ std::vector<double> chordSpanPosteriors(const ChordModel& model, std::span<const
     };
     normalise(t - 1);
     for (std::size_t k = t - 1; k > 0; --k) {
-        spanEmissions(model, spans[k], emit);
+        evidence(k);
         const auto [stay, leave] = spanTransition(model, spans[k].end - spans[k].start);
         group.fill(kNegInf);
         for (std::size_t s = 0; s < n; ++s) {
@@ -633,6 +645,7 @@ std::vector<ChordSegment> decodeChordSpansPosterior(const ChordModel& model, std
         for (std::size_t s = 0; s < n; ++s) {
             if (triad[s] == bestTriad && model.chord(s).quality == bestQuality && (best == n || p[s] > p[best])) best = s;
         }
+        if (best == n) best = static_cast<std::size_t>(std::max_element(p, p + n) - p);   // not reached with finite posteriors
         path[k] = best;
         chosen[k] = byTriad[bestTriad];
     }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace swarmpaint::music {
@@ -488,6 +489,61 @@ TEST(ChordPosteriors, ReadingsOfOneHarmonyPoolTheirEvidence) {
     }
     EXPECT_GT(onG, onC);
     EXPECT_NEAR(posterior[0].confidence, onG, 1e-9);
+}
+
+TEST(ChordPosteriors, TheQualityIsChosenByItsSummedPosteriorToo) {
+    // D F Ab over an unclear bass (D and A). The one D:dim7 state (a dim7
+    // has no inversions: its tones are symmetric) is likelier than each
+    // D:dim state, but D:dim over its three basses together is likelier:
+    // within the root and triad the decoder picks the quality by its sum.
+    const ChordModel model;
+    ChromaSpan span;
+    span.start = 0.0;
+    span.end = 0.5;
+    span.frames = 4;
+    span.chroma.energy = 1.0f;
+    span.chroma.treble = {0, 0.09f, 0.67f, 0, 0, 0.60f, 0, 0, 0.67f, 0, 0, 0.02f};
+    span.chroma.bass[2] = 0.36f;
+    span.chroma.bass[9] = 0.44f;
+    const std::vector<ChromaSpan> spans{span};
+    const auto p = chordSpanPosteriors(model, spans);
+    std::size_t single = 0;
+    double dim = 0.0, dim7 = 0.0;
+    for (std::size_t s = 0; s < model.stateCount(); ++s) {
+        const Chord& c = model.chord(s);
+        if (c.root != 2) continue;
+        if (c.quality == ChordQuality::Dim) dim += p[s];
+        if (c.quality == ChordQuality::Dim7) dim7 += p[s];
+        if ((c.quality == ChordQuality::Dim || c.quality == ChordQuality::Dim7 || c.quality == ChordQuality::Hdim7) &&
+            p[s] > p[single])
+            single = s;
+    }
+    EXPECT_EQ(model.chord(single).quality, ChordQuality::Dim7);
+    EXPECT_GT(dim, dim7);
+    const auto read = decodeChordSpansPosterior(model, spans);
+    ASSERT_EQ(read.size(), 1u);
+    EXPECT_EQ(read[0].chord.root, 2);
+    EXPECT_EQ(read[0].chord.quality, ChordQuality::Dim);
+}
+
+TEST(ChordPosteriors, NonFiniteChromaGivesChordsNotACrash) {
+    // NaN and inf in the chroma (a caller's bug: audio input is cleaned
+    // before it gets here) must still give valid segments over every span.
+    const ChordModel model;
+    std::vector<ChromaSpan> spans{spanOf(makeChord(0, ChordQuality::Maj), 0.0, 0.5, 4, 0.2f, 6),
+                                  spanOf(makeChord(7, ChordQuality::Maj), 0.5, 1.0, 4, 0.2f, 7),
+                                  spanOf(makeChord(0, ChordQuality::Maj), 1.0, 1.5, 4, 0.2f, 8)};
+    spans[1].chroma.energy = std::numeric_limits<float>::quiet_NaN();
+    spans[1].chroma.treble[4] = std::numeric_limits<float>::infinity();
+    const auto segs = decodeChordSpansPosterior(model, spans);
+    ASSERT_FALSE(segs.empty());
+    EXPECT_DOUBLE_EQ(segs.front().start, 0.0);
+    EXPECT_DOUBLE_EQ(segs.back().end, 1.5);
+    for (const auto& s : segs) {
+        EXPECT_TRUE(std::isfinite(s.confidence));
+        EXPECT_TRUE(s.chord.isNoChord() || (s.chord.root >= 0 && s.chord.root < 12));
+    }
+    EXPECT_EQ(segs.front().chord, makeChord(0, ChordQuality::Maj));   // the clean spans are still read
 }
 
 TEST(ChordPosteriors, DecoderGetsCleanChordsRightAndKnowsWhenItIsUnsure) {
