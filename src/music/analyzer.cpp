@@ -192,25 +192,42 @@ double chooseBeatLevel(double trackedBpm, double medianChordSeconds, double onse
     return best;
 }
 
-double ternaryGrouping(const std::vector<AnalysedSegment>& segments, double trackedBpm, int* counted) {
-    int threes = 0, twos = 0, sixes = 0;
-    if (trackedBpm > 0.0) {
-        const double half = 30.0 / trackedBpm;   // s
-        for (std::size_t i = 2; i < segments.size(); ++i) {
-            const double units = (segments[i].start - segments[i - 1].start) / half;
+double ternaryGrouping(const std::vector<AnalysedSegment>& segments, const std::vector<double>& beats, int* counted) {
+    // Position of a time among the tracked beats, in half-beats; -1 outside them.
+    auto halfBeats = [&](double t) {
+        if (beats.size() < 2 || t < beats.front() || t >= beats.back()) return -1.0;
+        const auto k = static_cast<std::size_t>(std::upper_bound(beats.begin(), beats.end(), t) - beats.begin()) - 1;
+        return 2.0 * (static_cast<double>(k) + (t - beats[k]) / (beats[k + 1] - beats[k]));
+    };
+    int threes = 0, others = 0, sixes = 0;
+    double last = -1.0;   // half-beat position of the last change, -1: none yet
+    int lastRoot = segments.empty() ? -2 : segments.front().chord.root;
+    for (std::size_t i = 1; i < segments.size(); ++i) {
+        // A new bass or seventh over the same root is the same harmony.
+        if (segments[i].chord.root == lastRoot) continue;
+        lastRoot = segments[i].chord.root;
+        const double at = halfBeats(segments[i].start);
+        if (at >= 0.0 && last >= 0.0) {
+            const double units = at - last;
             const double whole = std::round(units);
-            if (std::abs(units - whole) > 0.25 || whole < 2.0 || whole > 12.0) continue;
-            const int n = static_cast<int>(whole);
-            if (n == 3 || n == 9) ++threes;
-            if (n == 2 || n == 4 || n == 8 || n == 10) ++twos;
-            if (n == 6 || n == 12) ++sixes;
+            if (std::abs(units - whole) <= 0.25 && whole >= 2.0 && whole <= 12.0) {
+                const int n = static_cast<int>(whole);
+                if (n == 3 || n == 9) {
+                    ++threes;
+                } else if (n == 6 || n == 12) {
+                    ++sixes;
+                } else {
+                    ++others;
+                }
+            }
         }
+        last = at;
     }
-    if (counted) *counted = threes + twos;
+    if (counted) *counted = threes + others;
     // Changes every bar of three tracked beats (6 half-beats) outnumbering
     // the 3s: the tracker is on the beat of a triple metre, not on two thirds of it.
     if (sixes > threes) return 0.0;
-    return (threes + 0.5) / (twos + 0.5);
+    return (threes + 0.5) / (others + 0.5);
 }
 
 double onsetDensity(std::span<const float> envelope, double rate) {
@@ -436,7 +453,7 @@ Analysis analyseFeatures(const MusicFeatures& features, const AnalysisOptions& o
     bool threeTatums = false;
     if (level.ternaryChangeRatio > 0.0) {
         int counted = 0;
-        const double ratio = ternaryGrouping(a.segments, trackedBpm, &counted);
+        const double ratio = ternaryGrouping(a.segments, a.beats, &counted);
         threeTatums = counted >= level.ternaryMinChanges && ratio > level.ternaryChangeRatio;
         if (threeTatums) trackedBpm *= 2.0 / 3.0;
     }

@@ -286,7 +286,7 @@ TEST(BeatLevel, HarmonyInThreesTellsA68FromA24) {
             AnalysedSegment s;
             s.start = starts[i];
             s.end = i + 1 < starts.size() ? starts[i + 1] : starts[i] + 1.0;
-            s.chord = makeChord(static_cast<int>(i * 7 % 12), ChordQuality::Maj);
+            s.chord = makeChord(static_cast<int>(i * 7 % 12), ChordQuality::Maj);   // a new root each time
             out.push_back(s);
         }
         return out;
@@ -295,13 +295,15 @@ TEST(BeatLevel, HarmonyInThreesTellsA68FromA24) {
     // A 6/8 at 100 dotted quarters: harmony changes after 3 or 9 eighths,
     // now and then after a whole bar of 6, with the detector's jitter.
     const double eighth = 30.0 / 150.0;
+    std::vector<double> beats;   // the tracked quarters, over 60 s
+    for (int k = 0; k <= 150; ++k) beats.push_back(0.4 * k);
     std::vector<double> sixEight{0.0};
     const int pattern68[] = {3, 3, 6, 9, 3, 3, 3, 9, 6, 3};
     for (int r = 0; r < 4; ++r) {
         for (int n : pattern68) sixEight.push_back(sixEight.back() + n * eighth + (r % 2 ? 0.02 : -0.02));
     }
     int counted = 0;
-    const double ternary = ternaryGrouping(segments(sixEight), 150.0, &counted);
+    const double ternary = ternaryGrouping(segments(sixEight), beats, &counted);
     EXPECT_GT(ternary, 5.0);
     EXPECT_EQ(counted, 31);   // 40 intervals, 8 of them bars; the first segment's start begins the piece, no change
     // A 2/4 at 150 changing after 2, 4 or 8 eighths: duple.
@@ -310,7 +312,7 @@ TEST(BeatLevel, HarmonyInThreesTellsA68FromA24) {
     for (int r = 0; r < 4; ++r) {
         for (int n : pattern24) twoFour.push_back(twoFour.back() + n * eighth);
     }
-    EXPECT_LT(ternaryGrouping(segments(twoFour), 150.0), 0.1);
+    EXPECT_LT(ternaryGrouping(segments(twoFour), beats), 0.1);
     // A 3/4 tracked on its quarter, harmony changing every bar (6 eighths) with
     // a few changes after a dotted quarter: the tracker is on the beat.
     std::vector<double> threeFour{0.0};
@@ -318,7 +320,7 @@ TEST(BeatLevel, HarmonyInThreesTellsA68FromA24) {
     for (int r = 0; r < 4; ++r) {
         for (int n : pattern34) threeFour.push_back(threeFour.back() + n * eighth);
     }
-    EXPECT_EQ(ternaryGrouping(segments(threeFour), 150.0), 0.0);
+    EXPECT_EQ(ternaryGrouping(segments(threeFour), beats), 0.0);
     // Levels from a beat of three tatums (100 = 2/3 of 150): never twice it
     // (200, a beat of one and a half eighths); the dotted quarter stays.
     const double fromThree = chooseBeatLevel(100.0, 0.8, 0.0, {}, true);
@@ -327,6 +329,46 @@ TEST(BeatLevel, HarmonyInThreesTellsA68FromA24) {
     fast.priorBpm = 200.0;   // a prior that would pick 200 among plain levels
     EXPECT_NEAR(chooseBeatLevel(100.0, 0.8, 0.0, fast), 200.0, 1e-9);
     EXPECT_NE(chooseBeatLevel(100.0, 0.8, 0.0, fast, true), 200.0);
+}
+
+TEST(BeatLevel, A68TrackedInQuartersReportsItsDottedQuarter) {
+    // Features as a 6/8 at 100 dotted quarters would give them when the
+    // tracker counts quarters (150 BPM): beats every 0.4 s, and exact chroma
+    // of chords lasting three eighths (0.6 s), now and then a bar (1.2 s),
+    // I IV V I ... in C. The analysis must report the dotted quarter (100, or
+    // its half or double); without the rule it keeps a level of the quarter.
+    MusicFeatures f;
+    f.duration = 60.0;
+    f.symbolic = true;
+    for (double t = 0.0; t < f.duration - 1e-9; t += 0.4) f.beats.push_back(t);
+    const int roots[] = {0, 5, 7, 0, 9, 2, 7, 0};
+    std::vector<std::pair<double, int>> changes;   // (start s, root)
+    double t = 0.0;
+    for (int i = 0; t < f.duration; ++i) {
+        changes.emplace_back(t, roots[i % 8]);
+        t += (i % 5 == 4 ? 6 : 3) * 0.2;
+    }
+    const double hop = kChromaHop / kAnalysisRate;
+    std::size_t c = 0;
+    for (double ft = 0.5 * hop; ft < f.duration; ft += hop) {
+        while (c + 1 < changes.size() && changes[c + 1].first <= ft) ++c;
+        const Chord chord = makeChord(changes[c].second, ChordQuality::Maj);
+        ChromaFrame fr;
+        fr.time = ft;
+        fr.energy = 0.5f;
+        for (int pc = 0; pc < 12; ++pc) fr.treble[static_cast<std::size_t>(pc)] = (chord.pitchClasses() >> pc) & 1u ? 1.0f : 0.0f;
+        fr.bass[static_cast<std::size_t>(chord.root)] = 1.0f;
+        f.frames.push_back(fr);
+    }
+    f.onsetsPerSecond = 5.0;   // eighths
+    AnalysisOptions o;
+    o.onsetBeatsForTempo = false;   // the beats as given
+    const Analysis a = analyseFeatures(f, o);
+    const double q = a.tempoBpm / 100.0;
+    EXPECT_TRUE(std::abs(q - 1.0) < 0.02 || std::abs(q - 0.5) < 0.01 || std::abs(q - 2.0) < 0.04) << a.tempoBpm;
+    o.beatLevel.ternaryChangeRatio = 0.0;
+    const double plain = analyseFeatures(f, o).tempoBpm;
+    EXPECT_NEAR(std::remainder(std::log2(plain / 150.0), 1.0), 0.0, 1e-6) << plain;   // 150 x 2^k
 }
 
 TEST(BeatLevel, OnsetDensityCountsThePeaksOfAnEnvelope) {

@@ -38,12 +38,12 @@ struct BeatLevelConfig {
     // prelude in running sixteenths has four to its beat, a minuet two)...
     double onsetsPerBeat = 2.0;
     double onsetOctaves = 0.2;        // ... by a log-normal flank this many octaves wide (0: not used)
-    // Harmony in threes: when more of the times between chord changes are
-    // odd multiples of three half-periods of the tracked beat than even
-    // numbers of them off the multiples of three (ternaryGrouping() above
-    // this), the beat holds three of the tracked half-beats: the tracker
-    // counted a 6/8 in quarters or a triplet Andante in twos, and the level
-    // is chosen from 2/3 of its tempo. 0 = never.
+    // Harmony in threes: when the times between chord changes are 3 or 9
+    // half-beats of the tracked beat clearly more often than other counts
+    // off the multiples of three (ternaryGrouping() above this ratio), the
+    // beat holds three of the tracked half-beats: the tracker counted a 6/8
+    // in quarters or a triplet Andante in twos, and the level is chosen
+    // from 2/3 of its tempo. 0 = never.
     double ternaryChangeRatio = 1.5;
     int ternaryMinChanges = 16;       // counted intervals needed before the ratio is trusted
 };
@@ -188,15 +188,19 @@ Analysis analyseMidi(const MidiFile& midi, const AnalysisOptions& options = {});
 // and a half tatums) is no candidate.
 double chooseBeatLevel(double trackedBpm, double medianChordSeconds, double onsetsPerSecond = 0.0,
                        const BeatLevelConfig& config = {}, bool threeTatums = false);
-// How much the harmony groups the tracked beat's halves in threes: the times
-// between consecutive chord changes (segment starts, N included), in half
-// periods of `trackedBpm`, rounded when within a quarter of a whole number
-// from 2 to 12; returns (3s and 9s + 0.5) / (2s, 4s, 8s and 10s + 0.5), or 0
-// when 6s and 12s (a bar of three tracked beats) outnumber the 3s and 9s,
-// and sets `counted` (when given) to how many intervals were 3s, 9s, 2s, 4s,
-// 8s or 10s. Duple metres with the tracker on the beat change harmony after
-// 2, 4 or 8 half-beats; a 6/8 tracked in quarters changes after 3 or 9.
-double ternaryGrouping(const std::vector<AnalysedSegment>& segments, double trackedBpm, int* counted = nullptr);
+// How much the harmony groups the tracked beat's halves in threes. The
+// changes of root between consecutive segments (N included; a new bass or
+// seventh over the same root is no change) are placed on the tracked
+// `beats` (s, increasing) in half-beats, and the times between them rounded
+// when within a quarter of a whole number from 2 to 12. Returns (3s and 9s
+// + 0.5) / (2s, 4s, 5s, 7s, 8s, 10s and 11s + 0.5), or 0 when 6s and 12s
+// (a bar of three tracked beats) outnumber the 3s and 9s; sets `counted`
+// (when given) to the 3s, 9s and the others. Duple metres with the tracker
+// on the beat change harmony after 2, 4 or 8 half-beats; a 6/8 tracked in
+// quarters after 3 or 9 (one tracked in quarters with a chord a bar, 6s,
+// cannot be told from a 3/4). Changes before the first beat or after the
+// last are not counted.
+double ternaryGrouping(const std::vector<AnalysedSegment>& segments, const std::vector<double>& beats, int* counted = nullptr);
 
 // Onsets per second in an onset envelope (`rate` values per second): its
 // local maxima (within +-35 ms) over twice the mean of the second around
