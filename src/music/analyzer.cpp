@@ -41,7 +41,7 @@ std::vector<ChordSegment> decode(const ChordModel& model, const MusicFeatures& f
         const auto bounds = spanBoundaries(f.beats, f.duration, o.beatSubdivisions, o.maxSpanSeconds);
         auto spans = poolChroma(frames, bounds);
         attachSpanKeys(spans, f, localKeys, o);
-        if (o.online) return decodeChordSpansOnline(model, spans, o.lagSeconds);
+        if (o.online) return decodeChordSpansOnline(model, spans, o.lagSeconds, o.posteriorDecoding);
         return o.posteriorDecoding ? decodeChordSpansPosterior(model, spans) : decodeChordSpans(model, spans);
     }
     if (!o.online) return decodeChords(model, frames);

@@ -547,77 +547,135 @@ std::size_t triadClass(const Chord& c) {
 
 }  // namespace
 
+namespace {
+
+// Evidence of a span for the sum-product passes. Non-finite chroma (NaN,
+// inf from a caller's bug) makes every state equally unlikely rather than
+// poisoning the sums.
+void spanEvidence(const ChordModel& model, const ChromaSpan& span, std::span<double> out) {
+    spanEmissions(model, span, out);
+    for (double& v : out) {
+        if (!std::isfinite(v)) v = -1e30;
+    }
+}
+
+// Shifts v so that its largest value is 0 (only differences matter).
+void shiftToZero(std::span<double> v) {
+    const double top = *std::max_element(v.begin(), v.end());
+    for (double& x : v) x -= top;
+}
+
+// First span: alpha = evidence + entry prior.
+void forwardStart(const ChordModel& model, std::span<const double> emit, std::span<double> alpha) {
+    for (std::size_t s = 0; s < alpha.size(); ++s) alpha[s] = emit[s] + model.logPrior(s);
+    shiftToZero(alpha);
+}
+
+// alpha of a span from the previous span's: every path into each state,
+// staying or moving (moves summed per root group, as viterbiStep maximises
+// over them). stay / leave: the span's spanTransition.
+void forwardStep(const ChordModel& model, std::span<const double> prev, std::span<const double> emit, double stay,
+                 double leave, std::span<double> alpha) {
+    const std::size_t n = prev.size();
+    std::array<double, 13> group{}, moves{};
+    group.fill(kNegInf);
+    for (std::size_t s = 0; s < n; ++s) group[model.rootGroup(s)] = logAdd(group[model.rootGroup(s)], prev[s]);
+    for (std::size_t to = 0; to < 13; ++to) {
+        moves[to] = kNegInf;
+        for (std::size_t from = 0; from < 13; ++from) moves[to] = logAdd(moves[to], group[from] + groupMotion(model, from, to));
+    }
+    for (std::size_t s = 0; s < n; ++s) {
+        alpha[s] = emit[s] + logAdd(prev[s] + stay, leave + model.logPrior(s) + moves[model.rootGroup(s)]);
+    }
+    shiftToZero(alpha);
+}
+
+// beta of a span from the next span's: emitNext, stay and leave are the next
+// span's evidence and transition. `ahead` is scratch of the same size.
+void backwardStep(const ChordModel& model, std::span<const double> next, std::span<const double> emitNext, double stay,
+                  double leave, std::span<double> ahead, std::span<double> beta) {
+    const std::size_t n = next.size();
+    std::array<double, 13> group{}, moves{};
+    group.fill(kNegInf);
+    for (std::size_t s = 0; s < n; ++s) {
+        ahead[s] = emitNext[s] + next[s];
+        group[model.rootGroup(s)] = logAdd(group[model.rootGroup(s)], model.logPrior(s) + ahead[s]);
+    }
+    for (std::size_t from = 0; from < 13; ++from) {
+        moves[from] = kNegInf;
+        for (std::size_t to = 0; to < 13; ++to) moves[from] = logAdd(moves[from], group[to] + groupMotion(model, from, to));
+    }
+    for (std::size_t s = 0; s < n; ++s) beta[s] = logAdd(stay + ahead[s], leave + moves[model.rootGroup(s)]);
+    shiftToZero(beta);
+}
+
+// Posterior = alpha x beta, normalised to sum 1, written into out.
+void combine(std::span<const double> alpha, std::span<const double> beta, std::span<double> out) {
+    double top = kNegInf;
+    for (std::size_t s = 0; s < out.size(); ++s) top = std::max(top, out[s] = alpha[s] + beta[s]);
+    double sum = 0.0;
+    for (double& v : out) sum += (v = std::exp(v - top));
+    for (double& v : out) v /= sum;
+}
+
+// Each state's root group x 6 + triad class: what the decision sums over.
+std::vector<std::size_t> triadGroups(const ChordModel& model) {
+    std::vector<std::size_t> out(model.stateCount());
+    for (std::size_t s = 0; s < out.size(); ++s) out[s] = model.rootGroup(s) * 6 + triadClass(model.chord(s));
+    return out;
+}
+
+// The decision from one span's posterior: the root and triad with the
+// largest summed posterior, then its quality, then its likeliest state.
+// Returns the state; `chosen` gets the root and triad's posterior.
+std::size_t decideFromPosterior(const ChordModel& model, std::span<const double> p, std::span<const std::size_t> triad,
+                                double& chosen) {
+    const std::size_t n = p.size();
+    std::array<double, 13 * 6> byTriad{};
+    for (std::size_t s = 0; s < n; ++s) byTriad[triad[s]] += p[s];
+    const auto bestTriad = static_cast<std::size_t>(std::max_element(byTriad.begin(), byTriad.end()) - byTriad.begin());
+    std::array<double, 16> byQuality{};
+    for (std::size_t s = 0; s < n; ++s) {
+        if (triad[s] == bestTriad) byQuality[static_cast<std::size_t>(model.chord(s).quality)] += p[s];
+    }
+    const auto bestQuality = static_cast<ChordQuality>(std::max_element(byQuality.begin(), byQuality.end()) - byQuality.begin());
+    std::size_t best = n;
+    for (std::size_t s = 0; s < n; ++s) {
+        if (triad[s] == bestTriad && model.chord(s).quality == bestQuality && (best == n || p[s] > p[best])) best = s;
+    }
+    if (best == n) best = static_cast<std::size_t>(std::max_element(p.begin(), p.end()) - p.begin());   // not reached with finite posteriors
+    chosen = byTriad[bestTriad];
+    return best;
+}
+
+}  // namespace
+
 std::vector<double> chordSpanPosteriors(const ChordModel& model, std::span<const ChromaSpan> spans) {
     const std::size_t n = model.stateCount();
     const std::size_t t = spans.size();
     std::vector<double> post(n * t);
     if (t == 0) return post;
-    // Forward: post[k][s] holds log alpha, the summed weight of every path
-    // ending in s at span k (shifted so that its largest value is 0). Moves
-    // are summed per root group, as viterbiStep maximises over them.
-    std::vector<double> emit(n);
-    // Evidence of span k. Non-finite chroma (NaN, inf from a caller's bug)
-    // makes every state equally unlikely rather than poisoning the sums.
-    auto evidence = [&](std::size_t k) {
-        spanEmissions(model, spans[k], emit);
-        for (double& v : emit) {
-            if (!std::isfinite(v)) v = -1e30;
-        }
-    };
-    evidence(0);
-    for (std::size_t s = 0; s < n; ++s) post[s] = emit[s] + model.logPrior(s);
-    std::array<double, 13> group{}, moves{};
-    auto shift = [](double* v, std::size_t count) {
-        const double top = *std::max_element(v, v + count);
-        for (std::size_t s = 0; s < count; ++s) v[s] -= top;
-    };
-    shift(post.data(), n);
+    // Forward: post[k] holds log alpha of span k (the summed weight of every
+    // path ending in each state there); then backward, turning it into the
+    // posterior span by span.
+    std::vector<double> emit(n), beta(n, 0.0), next(n), ahead(n), alpha(n);
+    auto row = [&](std::size_t k) { return std::span<double>(post).subspan(k * n, n); };
+    spanEvidence(model, spans[0], emit);
+    forwardStart(model, emit, row(0));
     for (std::size_t k = 1; k < t; ++k) {
-        evidence(k);
+        spanEvidence(model, spans[k], emit);
         const auto [stay, leave] = spanTransition(model, spans[k].end - spans[k].start);
-        const double* prev = &post[(k - 1) * n];
-        double* cur = &post[k * n];
-        group.fill(kNegInf);
-        for (std::size_t s = 0; s < n; ++s) group[model.rootGroup(s)] = logAdd(group[model.rootGroup(s)], prev[s]);
-        for (std::size_t to = 0; to < 13; ++to) {
-            moves[to] = kNegInf;
-            for (std::size_t from = 0; from < 13; ++from) moves[to] = logAdd(moves[to], group[from] + groupMotion(model, from, to));
-        }
-        for (std::size_t s = 0; s < n; ++s) {
-            cur[s] = emit[s] + logAdd(prev[s] + stay, leave + model.logPrior(s) + moves[model.rootGroup(s)]);
-        }
-        shift(cur, n);
+        forwardStep(model, row(k - 1), emit, stay, leave, row(k));
     }
-    // Backward: beta[s], the weight of what follows span k given s there;
-    // alpha x beta normalised is the posterior.
-    std::vector<double> beta(n, 0.0), ahead(n);
-    auto normalise = [&](std::size_t k) {
-        double* p = &post[k * n];
-        double top = kNegInf;
-        for (std::size_t s = 0; s < n; ++s) {
-            p[s] += beta[s];
-            top = std::max(top, p[s]);
+    for (std::size_t k = t; k-- > 0;) {
+        if (k + 1 < t) {
+            spanEvidence(model, spans[k + 1], emit);
+            const auto [stay, leave] = spanTransition(model, spans[k + 1].end - spans[k + 1].start);
+            next.swap(beta);
+            backwardStep(model, next, emit, stay, leave, ahead, beta);
         }
-        double sum = 0.0;
-        for (std::size_t s = 0; s < n; ++s) sum += (p[s] = std::exp(p[s] - top));
-        for (std::size_t s = 0; s < n; ++s) p[s] /= sum;
-    };
-    normalise(t - 1);
-    for (std::size_t k = t - 1; k > 0; --k) {
-        evidence(k);
-        const auto [stay, leave] = spanTransition(model, spans[k].end - spans[k].start);
-        group.fill(kNegInf);
-        for (std::size_t s = 0; s < n; ++s) {
-            ahead[s] = emit[s] + beta[s];
-            group[model.rootGroup(s)] = logAdd(group[model.rootGroup(s)], model.logPrior(s) + ahead[s]);
-        }
-        for (std::size_t from = 0; from < 13; ++from) {
-            moves[from] = kNegInf;
-            for (std::size_t to = 0; to < 13; ++to) moves[from] = logAdd(moves[from], group[to] + groupMotion(model, from, to));
-        }
-        for (std::size_t s = 0; s < n; ++s) beta[s] = logAdd(stay + ahead[s], leave + moves[model.rootGroup(s)]);
-        shift(beta.data(), n);
-        normalise(k - 1);
+        std::copy(row(k).begin(), row(k).end(), alpha.begin());
+        combine(alpha, beta, row(k));
     }
     return post;
 }
@@ -627,33 +685,17 @@ std::vector<ChordSegment> decodeChordSpansPosterior(const ChordModel& model, std
     const std::size_t t = spans.size();
     if (t == 0) return {};
     const std::vector<double> post = chordSpanPosteriors(model, spans);
-    std::vector<std::size_t> triad(n);
-    for (std::size_t s = 0; s < n; ++s) triad[s] = model.rootGroup(s) * 6 + triadClass(model.chord(s));
+    const std::vector<std::size_t> triad = triadGroups(model);
     std::vector<std::size_t> path(t);
     std::vector<double> chosen(t);   // posterior of the chosen root and triad
     for (std::size_t k = 0; k < t; ++k) {
-        const double* p = &post[k * n];
-        std::array<double, 13 * 6> byTriad{};
-        for (std::size_t s = 0; s < n; ++s) byTriad[triad[s]] += p[s];
-        const auto bestTriad = static_cast<std::size_t>(std::max_element(byTriad.begin(), byTriad.end()) - byTriad.begin());
-        std::array<double, 16> byQuality{};
-        for (std::size_t s = 0; s < n; ++s) {
-            if (triad[s] == bestTriad) byQuality[static_cast<std::size_t>(model.chord(s).quality)] += p[s];
-        }
-        const auto bestQuality = static_cast<ChordQuality>(std::max_element(byQuality.begin(), byQuality.end()) - byQuality.begin());
-        std::size_t best = n;
-        for (std::size_t s = 0; s < n; ++s) {
-            if (triad[s] == bestTriad && model.chord(s).quality == bestQuality && (best == n || p[s] > p[best])) best = s;
-        }
-        if (best == n) best = static_cast<std::size_t>(std::max_element(p, p + n) - p);   // not reached with finite posteriors
-        path[k] = best;
-        chosen[k] = byTriad[bestTriad];
+        path[k] = decideFromPosterior(model, std::span<const double>(post).subspan(k * n, n), triad, chosen[k]);
     }
     return spanSegments(model, spans, path, chosen);
 }
 
-OnlineSpanDecoder::OnlineSpanDecoder(const ChordModel& model, double lagSeconds)
-    : m_model(model), m_lag(std::max(0.0, lagSeconds)) {
+OnlineSpanDecoder::OnlineSpanDecoder(const ChordModel& model, double lagSeconds, bool posterior)
+    : m_model(model), m_lag(std::max(0.0, lagSeconds)), m_posterior(posterior) {
     const std::size_t n = model.stateCount();
     m_score.assign(n, 0.0);
     m_next.assign(n, 0.0);
@@ -662,30 +704,53 @@ OnlineSpanDecoder::OnlineSpanDecoder(const ChordModel& model, double lagSeconds)
     // spans wait for a decision at once.
     const auto ring = static_cast<std::size_t>(std::ceil(m_lag / model.config().frameSeconds)) + 3;
     m_ends.assign(ring, 0.0);
-    m_back.assign(ring, std::vector<std::uint16_t>(n, 0));
     m_trace.reserve(ring);
+    if (m_posterior) {
+        m_alpha.assign(ring, std::vector<double>(n, 0.0));
+        m_evidence.assign(ring, std::vector<double>(n, 0.0));
+        m_transition.assign(ring, {0.0, 0.0});
+        m_triad = triadGroups(model);
+        m_beta.assign(n, 0.0);
+        m_nextBeta.assign(n, 0.0);
+        m_ahead.assign(n, 0.0);
+        m_post.assign(n, 0.0);
+    } else {
+        m_back.assign(ring, std::vector<std::uint16_t>(n, 0));
+    }
 }
 
 void OnlineSpanDecoder::push(const ChromaSpan& span, std::vector<std::pair<std::size_t, std::size_t>>& decided) {
     const std::size_t n = m_model.stateCount();
-    const std::size_t ring = m_back.size();
+    const std::size_t ring = m_ends.size();
     // Ring full (spans shorter than a frame): decide the oldest now.
     if (m_spans - m_decided >= ring) decideUpTo(m_decided, decided);
-    spanEmissions(m_model, span, m_emit);
-    auto& back = m_back[m_spans % ring];
-    if (m_spans == 0) {
-        for (std::size_t s = 0; s < n; ++s) {
-            m_score[s] = m_emit[s] + m_model.logPrior(s);
-            back[s] = static_cast<std::uint16_t>(s);
+    const std::size_t at = m_spans % ring;
+    if (m_posterior) {
+        spanEvidence(m_model, span, m_evidence[at]);
+        if (m_spans == 0) {
+            forwardStart(m_model, m_evidence[at], m_alpha[at]);
+        } else {
+            m_transition[at] = spanTransition(m_model, span.end - span.start);
+            forwardStep(m_model, m_alpha[(m_spans - 1) % ring], m_evidence[at], m_transition[at].first,
+                        m_transition[at].second, m_alpha[at]);
         }
     } else {
-        const auto [stay, leave] = spanTransition(m_model, span.end - span.start);
-        viterbiStep(m_model, stay, leave, m_score, m_emit, m_next, back);
-        std::swap(m_score, m_next);
-        const double top = *std::max_element(m_score.begin(), m_score.end());
-        for (double& v : m_score) v -= top;
+        spanEmissions(m_model, span, m_emit);
+        auto& back = m_back[at];
+        if (m_spans == 0) {
+            for (std::size_t s = 0; s < n; ++s) {
+                m_score[s] = m_emit[s] + m_model.logPrior(s);
+                back[s] = static_cast<std::uint16_t>(s);
+            }
+        } else {
+            const auto [stay, leave] = spanTransition(m_model, span.end - span.start);
+            viterbiStep(m_model, stay, leave, m_score, m_emit, m_next, back);
+            std::swap(m_score, m_next);
+            const double top = *std::max_element(m_score.begin(), m_score.end());
+            for (double& v : m_score) v -= top;
+        }
     }
-    m_ends[m_spans % ring] = span.end;
+    m_ends[at] = span.end;
     ++m_spans;
     std::size_t last = m_decided;
     while (last < m_spans && m_ends[last % ring] + m_lag <= span.end + 1e-9) ++last;
@@ -693,13 +758,31 @@ void OnlineSpanDecoder::push(const ChromaSpan& span, std::vector<std::pair<std::
 }
 
 void OnlineSpanDecoder::decideUpTo(std::size_t last, std::vector<std::pair<std::size_t, std::size_t>>& decided) {
-    const std::size_t ring = m_back.size();
-    std::size_t state = static_cast<std::size_t>(std::max_element(m_score.begin(), m_score.end()) - m_score.begin());
+    const std::size_t ring = m_ends.size();
     m_trace.clear();
-    for (std::size_t k = m_spans - 1;; --k) {
-        if (k <= last) m_trace.push_back(state);
-        if (k == m_decided) break;
-        state = m_back[k % ring][state];
+    if (m_posterior) {
+        // Backward from the newest span down to the oldest undecided one.
+        std::fill(m_beta.begin(), m_beta.end(), 0.0);
+        for (std::size_t k = m_spans - 1;; --k) {
+            if (k + 1 < m_spans) {
+                const auto& tr = m_transition[(k + 1) % ring];
+                m_nextBeta.swap(m_beta);
+                backwardStep(m_model, m_nextBeta, m_evidence[(k + 1) % ring], tr.first, tr.second, m_ahead, m_beta);
+            }
+            if (k <= last) {
+                combine(m_alpha[k % ring], m_beta, m_post);
+                double chosen = 0.0;
+                m_trace.push_back(decideFromPosterior(m_model, m_post, m_triad, chosen));
+            }
+            if (k == m_decided) break;
+        }
+    } else {
+        std::size_t state = static_cast<std::size_t>(std::max_element(m_score.begin(), m_score.end()) - m_score.begin());
+        for (std::size_t k = m_spans - 1;; --k) {
+            if (k <= last) m_trace.push_back(state);
+            if (k == m_decided) break;
+            state = m_back[k % ring][state];
+        }
     }
     // m_trace holds states of spans last, last-1, ..., m_decided.
     for (std::size_t i = m_trace.size(); i-- > 0;) decided.emplace_back(last - i, m_trace[i]);
@@ -711,8 +794,8 @@ void OnlineSpanDecoder::finish(std::vector<std::pair<std::size_t, std::size_t>>&
 }
 
 std::vector<ChordSegment> decodeChordSpansOnline(const ChordModel& model, std::span<const ChromaSpan> spans,
-                                                 double lagSeconds) {
-    OnlineSpanDecoder decoder(model, lagSeconds);
+                                                 double lagSeconds, bool posterior) {
+    OnlineSpanDecoder decoder(model, lagSeconds, posterior);
     std::vector<std::pair<std::size_t, std::size_t>> decided;
     for (const auto& s : spans) decoder.push(s, decided);
     decoder.finish(decided);

@@ -526,6 +526,41 @@ TEST(ChordPosteriors, TheQualityIsChosenByItsSummedPosteriorToo) {
     EXPECT_EQ(read[0].chord.quality, ChordQuality::Dim);
 }
 
+TEST(ChordPosteriors, TheOnlineDecoderSmoothsOverItsLag) {
+    const ChordModel model;
+    const Piece p = progression(allChords(), 1.0, 0.6, 12);
+    const auto spans = poolChroma(p.frames, spanBoundaries(beatsOf(p, 1.0), p.frames.back().time + kHop, 2, 0.5));
+    const auto offline = decodeChordSpansPosterior(model, spans);
+    // A lag longer than the piece (24 s): every span waits for the end, so the
+    // fixed-lag posterior is the whole piece's and the decisions are the
+    // offline decoder's, segment for segment.
+    const auto whole = decodeChordSpansOnline(model, spans, 30.0, true);
+    ASSERT_EQ(whole.size(), offline.size());
+    for (std::size_t i = 0; i < whole.size(); ++i) {
+        EXPECT_EQ(whole[i].chord, offline[i].chord) << i;
+        EXPECT_DOUBLE_EQ(whole[i].start, offline[i].start);
+        EXPECT_DOUBLE_EQ(whole[i].end, offline[i].end);
+    }
+    // At 0.5 s: within 0.05 of offline, and no worse than the fixed-lag
+    // Viterbi (tolerance 0.02); every span decided once, in order.
+    const double posteriorAccuracy = frameAccuracy(decodeChordSpansOnline(model, spans, 0.5, true), p);
+    EXPECT_GE(posteriorAccuracy, frameAccuracy(offline, p) - 0.05);
+    EXPECT_GE(posteriorAccuracy, frameAccuracy(decodeChordSpansOnline(model, spans, 0.5), p) - 0.02);
+    OnlineSpanDecoder d(model, 0.5, true);
+    std::vector<std::pair<std::size_t, std::size_t>> decided;
+    for (std::size_t k = 0; k < spans.size(); ++k) {
+        d.push(spans[k], decided);
+        for (std::size_t j = 0; j < k; ++j) {
+            if (spans[j].end + 0.5 <= spans[k].end - 1e-9) {
+                EXPECT_GT(decided.size(), j) << j << " at " << k;
+            }
+        }
+    }
+    d.finish(decided);
+    ASSERT_EQ(decided.size(), spans.size());
+    for (std::size_t k = 0; k < decided.size(); ++k) EXPECT_EQ(decided[k].first, k);
+}
+
 TEST(ChordPosteriors, NonFiniteChromaGivesChordsNotACrash) {
     // NaN and inf in the chroma (a caller's bug: audio input is cleaned
     // before it gets here) must still give valid segments over every span.

@@ -54,10 +54,11 @@ struct AnalysisOptions {
     // Beat-synchronous chord decoding: chroma pooled over parts of beats
     // (see poolChroma); false = frame by frame.
     bool beatSynchronous = true;
-    // Offline beat-synchronous decoding by each span's maximum posterior
-    // (decodeChordSpansPosterior) instead of the Viterbi path: dev majmin
-    // audio 0.760 -> 0.762, sevenths 0.679 -> 0.682; MIDI 0.809 -> 0.810,
-    // sevenths 0.742 -> 0.744. The online decoder stays fixed-lag Viterbi.
+    // Beat-synchronous decoding by each span's posterior (offline:
+    // decodeChordSpansPosterior; online: the fixed-lag posterior of
+    // OnlineSpanDecoder) instead of the Viterbi path. Dev majmin audio
+    // offline 0.760 -> 0.762, sevenths 0.679 -> 0.682; online 0.741 ->
+    // 0.744, 0.661 -> 0.664; MIDI 0.809 -> 0.810, 0.742 -> 0.744.
     bool posteriorDecoding = true;
     int beatSubdivisions = 2;     // spans per beat
     // s: memory of the causal key estimate that gives the online decoder its

@@ -161,8 +161,9 @@ struct ChordSegment {
     double end = 0.0;          // s
     Chord chord;
     // [0, 1]. decodeChordSpansPosterior: the posterior of the segment's root
-    // and triad. The Viterbi decoders: the mean emission posterior of the
-    // chosen chord under flat priors (evidence alone, without context).
+    // and triad. The other decoders (Viterbi, and the online ones): the mean
+    // emission posterior of the chosen chord under flat priors (evidence
+    // alone, without context).
     double confidence = 0.0;
 };
 
@@ -217,9 +218,14 @@ std::vector<ChordSegment> decodeChordSpansPosterior(const ChordModel& model, std
 // Causal fixed-lag Viterbi over spans: span i is decided once a span ending
 // at or after spans[i].end + lagSeconds has arrived (so a decision comes at
 // most lagSeconds after its span ends). Appends (span index, state).
+//
+// With `posterior`, each span is decided as decodeChordSpansPosterior
+// decides it, from its fixed-lag posterior: the forward pass up to the
+// newest span and a backward pass over the spans still waiting (fixed-lag
+// smoothing), instead of the Viterbi trace-back.
 class OnlineSpanDecoder {
 public:
-    OnlineSpanDecoder(const ChordModel& model, double lagSeconds);
+    OnlineSpanDecoder(const ChordModel& model, double lagSeconds, bool posterior = false);
     void push(const ChromaSpan& span, std::vector<std::pair<std::size_t, std::size_t>>& decided);
     void finish(std::vector<std::pair<std::size_t, std::size_t>>& decided);
 
@@ -233,10 +239,17 @@ private:
     std::vector<double> m_ends;                       // ring: end time of each pending span
     std::vector<std::vector<std::uint16_t>> m_back;   // ring of back-pointers
     std::vector<std::size_t> m_trace;                 // scratch for trace-back
+    // Posterior mode: rings of each pending span's log alpha, evidence and
+    // transition (stay, leave), and scratch for the backward pass.
+    bool m_posterior = false;
+    std::vector<std::vector<double>> m_alpha, m_evidence;
+    std::vector<std::pair<double, double>> m_transition;
+    std::vector<std::size_t> m_triad;
+    std::vector<double> m_beta, m_nextBeta, m_ahead, m_post;
 };
 
 std::vector<ChordSegment> decodeChordSpansOnline(const ChordModel& model, std::span<const ChromaSpan> spans,
-                                                 double lagSeconds);
+                                                 double lagSeconds, bool posterior = false);
 
 // Causal fixed-lag Viterbi: push frames as they come; each call returns the
 // frames decided so far (frame index, state), `lag` frames behind the input.
