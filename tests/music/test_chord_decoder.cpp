@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <random>
 
@@ -429,6 +430,18 @@ ChromaSpan spanOf(const Chord& c, double start, double end, int frames, float no
     return s;
 }
 
+// One span of 0.5 s (4 frames) with the given treble chroma and bass notes.
+ChromaSpan halfSecondSpan(const std::array<float, 12>& treble, std::initializer_list<std::pair<int, float>> bass) {
+    ChromaSpan s;
+    s.start = 0.0;
+    s.end = 0.5;
+    s.frames = 4;
+    s.chroma.energy = 1.0f;
+    s.chroma.treble = treble;
+    for (const auto& [pc, v] : bass) s.chroma.bass[static_cast<std::size_t>(pc)] = v;
+    return s;
+}
+
 TEST(ChordPosteriors, EqualTheSumOverEveryPath) {
     // A small vocabulary (N and 24 triads), three spans of different lengths,
     // weights and keys: 25^3 paths written out.
@@ -463,15 +476,7 @@ TEST(ChordPosteriors, ReadingsOfOneHarmonyPoolTheirEvidence) {
     // single likeliest state, but the readings of G (G, G7, G/B, G/D ...)
     // together hold more of the posterior, so the posterior decoder says G.
     const ChordModel model;
-    ChromaSpan span;
-    span.start = 0.0;
-    span.end = 0.5;
-    span.frames = 4;
-    span.chroma.energy = 1.0f;
-    span.chroma.treble = {1.0f, 0, 1.0f, 0, 1.0f, 0.4f, 0, 1.0f, 0, 0, 0, 1.0f};
-    span.chroma.bass[0] = 1.0f;
-    span.chroma.bass[7] = 1.0f;
-    const std::vector<ChromaSpan> spans{span};
+    const std::vector<ChromaSpan> spans{halfSecondSpan({1.0f, 0, 1.0f, 0, 1.0f, 0.4f, 0, 1.0f, 0, 0, 0, 1.0f}, {{0, 1.0f}, {7, 1.0f}})};
     const auto viterbi = decodeChordSpans(model, spans);
     const auto posterior = decodeChordSpansPosterior(model, spans);
     ASSERT_EQ(viterbi.size(), 1u);
@@ -497,15 +502,8 @@ TEST(ChordPosteriors, TheQualityIsChosenByItsSummedPosteriorToo) {
     // D:dim state, but D:dim over its three basses together is likelier:
     // within the root and triad the decoder picks the quality by its sum.
     const ChordModel model;
-    ChromaSpan span;
-    span.start = 0.0;
-    span.end = 0.5;
-    span.frames = 4;
-    span.chroma.energy = 1.0f;
-    span.chroma.treble = {0, 0.09f, 0.67f, 0, 0, 0.60f, 0, 0, 0.67f, 0, 0, 0.02f};
-    span.chroma.bass[2] = 0.36f;
-    span.chroma.bass[9] = 0.44f;
-    const std::vector<ChromaSpan> spans{span};
+    const std::vector<ChromaSpan> spans{
+        halfSecondSpan({0, 0.09f, 0.67f, 0, 0, 0.60f, 0, 0, 0.67f, 0, 0, 0.02f}, {{2, 0.36f}, {9, 0.44f}})};
     const auto p = chordSpanPosteriors(model, spans);
     std::size_t single = 0;
     double dim = 0.0, dim7 = 0.0;
@@ -598,13 +596,7 @@ TEST(ChordPosteriors, DecoderGetsCleanChordsRightAndKnowsWhenItIsUnsure) {
     }
     EXPECT_GT(sure / time, 0.9);   // clean chords a second each: sure of nearly all
     // The span above that two harmonies share: far from sure.
-    ChromaSpan mixed;
-    mixed.start = 0.0;
-    mixed.end = 0.5;
-    mixed.frames = 4;
-    mixed.chroma.energy = 1.0f;
-    mixed.chroma.treble = {1.0f, 0, 1.0f, 0, 1.0f, 0.4f, 0, 1.0f, 0, 0, 0, 1.0f};
-    mixed.chroma.bass[0] = mixed.chroma.bass[7] = 1.0f;
+    const ChromaSpan mixed = halfSecondSpan({1.0f, 0, 1.0f, 0, 1.0f, 0.4f, 0, 1.0f, 0, 0, 0, 1.0f}, {{0, 1.0f}, {7, 1.0f}});
     const auto unsure = decodeChordSpansPosterior(model, std::vector<ChromaSpan>{mixed});
     ASSERT_EQ(unsure.size(), 1u);
     EXPECT_LT(unsure[0].confidence, 0.6);
