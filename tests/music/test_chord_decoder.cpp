@@ -217,19 +217,15 @@ TEST(ChordSpans, BeatSynchronousDecodingGivesTheChords) {
     EXPECT_GE(beatSync, frameAccuracy(decodeChords(model, p.frames), p) - 0.02);
 }
 
-TEST(ChordSpans, OnlineSpanDecoderIsCloseToOfflineAndDecidesEachSpanOnce) {
-    const ChordModel model;
-    const Piece p = progression(allChords(), 1.0, 0.6, 12);
-    const auto spans = poolChroma(p.frames, spanBoundaries(beatsOf(p, 1.0), p.frames.back().time + kHop, 2, 0.5));
-    const double offline = frameAccuracy(decodeChordSpans(model, spans), p);
-    EXPECT_GE(frameAccuracy(decodeChordSpansOnline(model, spans, 0.5), p), offline - 0.05);
-    OnlineSpanDecoder d(model, 0.5);
+// Pushes the spans into d: every span ending at least `lag` s before the
+// newest one's end must be decided by then, and after finish() every span
+// exactly once, in order.
+void expectEachSpanDecidedOnceInTime(OnlineSpanDecoder& d, const std::vector<ChromaSpan>& spans, double lag) {
     std::vector<std::pair<std::size_t, std::size_t>> decided;
     for (std::size_t k = 0; k < spans.size(); ++k) {
         d.push(spans[k], decided);
-        // Every span ending at least 0.5 s before the newest one's end is decided.
         for (std::size_t j = 0; j < k; ++j) {
-            if (spans[j].end + 0.5 <= spans[k].end - 1e-9) {
+            if (spans[j].end + lag <= spans[k].end - 1e-9) {
                 EXPECT_GT(decided.size(), j) << j << " at " << k;
             }
         }
@@ -237,6 +233,16 @@ TEST(ChordSpans, OnlineSpanDecoderIsCloseToOfflineAndDecidesEachSpanOnce) {
     d.finish(decided);
     ASSERT_EQ(decided.size(), spans.size());
     for (std::size_t k = 0; k < decided.size(); ++k) EXPECT_EQ(decided[k].first, k);
+}
+
+TEST(ChordSpans, OnlineSpanDecoderIsCloseToOfflineAndDecidesEachSpanOnce) {
+    const ChordModel model;
+    const Piece p = progression(allChords(), 1.0, 0.6, 12);
+    const auto spans = poolChroma(p.frames, spanBoundaries(beatsOf(p, 1.0), p.frames.back().time + kHop, 2, 0.5));
+    const double offline = frameAccuracy(decodeChordSpans(model, spans), p);
+    EXPECT_GE(frameAccuracy(decodeChordSpansOnline(model, spans, 0.5), p), offline - 0.05);
+    OnlineSpanDecoder d(model, 0.5);
+    expectEachSpanDecidedOnceInTime(d, spans, 0.5);
 }
 
 TEST(ChordSpans, KeyContextPrefersTheDiatonicReading) {
@@ -545,18 +551,7 @@ TEST(ChordPosteriors, TheOnlineDecoderSmoothsOverItsLag) {
     EXPECT_GE(posteriorAccuracy, frameAccuracy(offline, p) - 0.05);
     EXPECT_GE(posteriorAccuracy, frameAccuracy(decodeChordSpansOnline(model, spans, 0.5), p) - 0.02);
     OnlineSpanDecoder d(model, 0.5, true);
-    std::vector<std::pair<std::size_t, std::size_t>> decided;
-    for (std::size_t k = 0; k < spans.size(); ++k) {
-        d.push(spans[k], decided);
-        for (std::size_t j = 0; j < k; ++j) {
-            if (spans[j].end + 0.5 <= spans[k].end - 1e-9) {
-                EXPECT_GT(decided.size(), j) << j << " at " << k;
-            }
-        }
-    }
-    d.finish(decided);
-    ASSERT_EQ(decided.size(), spans.size());
-    for (std::size_t k = 0; k < decided.size(); ++k) EXPECT_EQ(decided[k].first, k);
+    expectEachSpanDecidedOnceInTime(d, spans, 0.5);
 }
 
 TEST(ChordPosteriors, NonFiniteChromaGivesChordsNotACrash) {
