@@ -545,10 +545,6 @@ std::size_t triadClass(const Chord& c) {
     return 4;
 }
 
-}  // namespace
-
-namespace {
-
 // Evidence of a span for the sum-product passes. Non-finite chroma (NaN,
 // inf from a caller's bug) makes every state equally unlikely rather than
 // poisoning the sums.
