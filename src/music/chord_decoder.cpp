@@ -561,6 +561,20 @@ void shiftToZero(std::span<double> v) {
     for (double& x : v) x -= top;
 }
 
+// The root-motion sums of one step over root groups (13: 12 roots and N).
+// into: out[to] = log sum over from of exp(group[from] + bonus(from -> to));
+// otherwise out[from] = log sum over to of exp(group[to] + bonus(from -> to)).
+std::array<double, 13> sumMoves(const ChordModel& model, const std::array<double, 13>& group, bool into) {
+    std::array<double, 13> out{};
+    for (std::size_t a = 0; a < 13; ++a) {
+        out[a] = kNegInf;
+        for (std::size_t b = 0; b < 13; ++b) {
+            out[a] = logAdd(out[a], group[b] + (into ? groupMotion(model, b, a) : groupMotion(model, a, b)));
+        }
+    }
+    return out;
+}
+
 // First span: alpha = evidence + entry prior.
 void forwardStart(const ChordModel& model, std::span<const double> emit, std::span<double> alpha) {
     for (std::size_t s = 0; s < alpha.size(); ++s) alpha[s] = emit[s] + model.logPrior(s);
@@ -573,13 +587,10 @@ void forwardStart(const ChordModel& model, std::span<const double> emit, std::sp
 void forwardStep(const ChordModel& model, std::span<const double> prev, std::span<const double> emit, double stay,
                  double leave, std::span<double> alpha) {
     const std::size_t n = prev.size();
-    std::array<double, 13> group{}, moves{};
+    std::array<double, 13> group{};
     group.fill(kNegInf);
     for (std::size_t s = 0; s < n; ++s) group[model.rootGroup(s)] = logAdd(group[model.rootGroup(s)], prev[s]);
-    for (std::size_t to = 0; to < 13; ++to) {
-        moves[to] = kNegInf;
-        for (std::size_t from = 0; from < 13; ++from) moves[to] = logAdd(moves[to], group[from] + groupMotion(model, from, to));
-    }
+    const auto moves = sumMoves(model, group, true);
     for (std::size_t s = 0; s < n; ++s) {
         alpha[s] = emit[s] + logAdd(prev[s] + stay, leave + model.logPrior(s) + moves[model.rootGroup(s)]);
     }
@@ -591,27 +602,22 @@ void forwardStep(const ChordModel& model, std::span<const double> prev, std::spa
 void backwardStep(const ChordModel& model, std::span<const double> next, std::span<const double> emitNext, double stay,
                   double leave, std::span<double> ahead, std::span<double> beta) {
     const std::size_t n = next.size();
-    std::array<double, 13> group{}, moves{};
+    std::array<double, 13> group{};
     group.fill(kNegInf);
     for (std::size_t s = 0; s < n; ++s) {
         ahead[s] = emitNext[s] + next[s];
         group[model.rootGroup(s)] = logAdd(group[model.rootGroup(s)], model.logPrior(s) + ahead[s]);
     }
-    for (std::size_t from = 0; from < 13; ++from) {
-        moves[from] = kNegInf;
-        for (std::size_t to = 0; to < 13; ++to) moves[from] = logAdd(moves[from], group[to] + groupMotion(model, from, to));
-    }
+    const auto moves = sumMoves(model, group, false);
     for (std::size_t s = 0; s < n; ++s) beta[s] = logAdd(stay + ahead[s], leave + moves[model.rootGroup(s)]);
     shiftToZero(beta);
 }
 
 // Posterior = alpha x beta, normalised to sum 1, written into out.
 void combine(std::span<const double> alpha, std::span<const double> beta, std::span<double> out) {
-    double top = kNegInf;
-    for (std::size_t s = 0; s < out.size(); ++s) top = std::max(top, out[s] = alpha[s] + beta[s]);
-    double sum = 0.0;
-    for (double& v : out) sum += (v = std::exp(v - top));
-    for (double& v : out) v /= sum;
+    for (std::size_t s = 0; s < out.size(); ++s) out[s] = alpha[s] + beta[s];
+    const double z = logSumExp(out);
+    for (double& v : out) v = std::exp(v - z);
 }
 
 // Each state's root group x 6 + triad class: what the decision sums over.
@@ -693,9 +699,6 @@ std::vector<ChordSegment> decodeChordSpansPosterior(const ChordModel& model, std
 OnlineSpanDecoder::OnlineSpanDecoder(const ChordModel& model, double lagSeconds, bool posterior)
     : m_model(model), m_lag(std::max(0.0, lagSeconds)), m_posterior(posterior) {
     const std::size_t n = model.stateCount();
-    m_score.assign(n, 0.0);
-    m_next.assign(n, 0.0);
-    m_emit.assign(n, 0.0);
     // Every span holds at least one frame centre, so at most lag / frame + 2
     // spans wait for a decision at once.
     const auto ring = static_cast<std::size_t>(std::ceil(m_lag / model.config().frameSeconds)) + 3;
@@ -711,6 +714,9 @@ OnlineSpanDecoder::OnlineSpanDecoder(const ChordModel& model, double lagSeconds,
         m_ahead.assign(n, 0.0);
         m_post.assign(n, 0.0);
     } else {
+        m_score.assign(n, 0.0);
+        m_next.assign(n, 0.0);
+        m_emit.assign(n, 0.0);
         m_back.assign(ring, std::vector<std::uint16_t>(n, 0));
     }
 }

@@ -235,9 +235,10 @@ private:
     double m_lag;
     std::size_t m_spans = 0;
     std::size_t m_decided = 0;
-    std::vector<double> m_score, m_next, m_emit;
     std::vector<double> m_ends;                       // ring: end time of each pending span
-    std::vector<std::vector<std::uint16_t>> m_back;   // ring of back-pointers
+    // Viterbi mode: scores, scratch and a ring of back-pointers.
+    std::vector<double> m_score, m_next, m_emit;
+    std::vector<std::vector<std::uint16_t>> m_back;
     std::vector<std::size_t> m_trace;                 // scratch for trace-back
     // Posterior mode: rings of each pending span's log alpha, evidence and
     // transition (stay, leave), and scratch for the backward pass.
