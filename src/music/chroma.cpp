@@ -149,6 +149,8 @@ void validate(const ChromaConfig& c) {
             "register profiles need low <= high and tapers >= 0");
     require(c.bassLowestEmphasis >= 0.0 && std::isfinite(c.bassLowestEmphasis), "bassLowestEmphasis must be >= 0");
     require(c.bassFundamentalShare >= 0.0 && c.bassFundamentalShare <= 1.0, "bassFundamentalShare must be in [0, 1]");
+    require(c.bassPeakShare >= 0.0 && c.bassPeakShare <= 1.0, "bassPeakShare must be in [0, 1]");
+    require(c.bassPeakBoost >= 0.0 && std::isfinite(c.bassPeakBoost), "bassPeakBoost must be >= 0");
     require(c.silenceRms >= 0.0 && std::isfinite(c.silenceRms), "silenceRms must be >= 0");
 }
 
@@ -210,7 +212,8 @@ struct ChromaExtractor::Impl {
     void writeZeros(std::size_t count);
     void analyse();
     void solveNnls();
-    void discountGhostBass();   // act -> bassAct (ChromaConfig::bassFundamentalShare)
+    float noteMagnitude(std::size_t note) const;
+    void bassActivations();     // act -> bassAct (ghost notes out, the lowest peak raised)
     void emit(ChromaFrame& made);
 };
 
@@ -506,38 +509,50 @@ void ChromaExtractor::Impl::analyse() {
 
     // 5. Notes, then 6. chroma.
     solveNnls();
-    discountGhostBass();
+    bassActivations();
     notesToChroma(act, bassAct, profiles, out);
     emit(out);
 }
 
-void ChromaExtractor::Impl::discountGhostBass() {
-    // The tuned (unwhitened) log spectrum's magnitude at a note's centre,
-    // +-1 log bin (a third of a semitone), relative to the frame's largest.
-    const auto share = static_cast<float>(cfg.bassFundamentalShare);
+// The tuned (unwhitened) log spectrum's magnitude at a note's centre, +-1
+// log bin (a third of a semitone); 0 past the top note.
+float ChromaExtractor::Impl::noteMagnitude(std::size_t note) const {
+    if (note >= notes) return 0.0f;
+    const std::size_t c = note * static_cast<std::size_t>(bps) + static_cast<std::size_t>(centre);
+    float m = tuned[c];
+    if (c > 0) m = std::max(m, tuned[c - 1]);
+    if (c + 1 < logBins) m = std::max(m, tuned[c + 1]);
+    return m;
+}
+
+void ChromaExtractor::Impl::bassActivations() {
+    std::copy(act.begin(), act.end(), bassAct.begin());
     float top = 0.0f;
     for (std::size_t j = 0; j < logBins; ++j) top = std::max(top, tuned[j]);
-    if (!(share > 0.0f) || !(top > 0.0f)) {
-        std::copy(act.begin(), act.end(), bassAct.begin());
-        return;
-    }
-    const auto centreBin = static_cast<std::size_t>(centre);
-    const auto perSemitone = static_cast<std::size_t>(bps);
-    auto magnitudeAt = [&](std::size_t note) {
-        if (note >= notes) return 0.0f;
-        const std::size_t c = note * perSemitone + centreBin;
-        float m = tuned[c];
-        if (c > 0) m = std::max(m, tuned[c - 1]);
-        if (c + 1 < logBins) m = std::max(m, tuned[c + 1]);
-        return m;
-    };
-    for (std::size_t a = 0; a < notes; ++a) {
-        if (act[a] <= 0.0f || profiles.bass[a] <= 0.0f) {
-            bassAct[a] = act[a];
-            continue;
+    if (!(top > 0.0f)) return;
+    // Ghost notes (ChromaConfig::bassFundamentalShare): a low note counts
+    // only as far as its fundamental or octave is heard.
+    const auto share = static_cast<float>(cfg.bassFundamentalShare);
+    if (share > 0.0f) {
+        for (std::size_t a = 0; a < notes; ++a) {
+            if (act[a] <= 0.0f || profiles.bass[a] <= 0.0f) continue;
+            const float heard = std::max(noteMagnitude(a), noteMagnitude(a + 12)) / top;
+            bassAct[a] = act[a] * std::min(1.0f, heard / share);
         }
-        const float heard = std::max(magnitudeAt(a), magnitudeAt(a + 12)) / top;
-        bassAct[a] = act[a] * std::min(1.0f, heard / share);
+    }
+    // The lowest clear peak (ChromaConfig::bassPeakShare) is raised.
+    const auto peakShare = static_cast<float>(cfg.bassPeakShare);
+    if (!(peakShare > 0.0f) || !(cfg.bassPeakBoost > 0.0)) return;
+    float largest = 0.0f;
+    for (std::size_t a = 0; a < notes; ++a) largest = std::max(largest, bassAct[a] * profiles.bass[a]);
+    if (!(largest > 0.0f)) return;   // nothing in the bass register to raise it against
+    for (std::size_t a = 1; a + 1 < notes; ++a) {
+        if (profiles.bass[a] <= 0.0f) continue;
+        const float m = noteMagnitude(a);
+        if (m >= peakShare * top && m >= noteMagnitude(a - 1) && m >= noteMagnitude(a + 1)) {
+            bassAct[a] += static_cast<float>(cfg.bassPeakBoost) * largest / profiles.bass[a];
+            return;
+        }
     }
 }
 

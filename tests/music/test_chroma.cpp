@@ -292,6 +292,35 @@ TEST(ChromaTest, GhostRootUnderATenorBassIsNotTheBass) {
     EXPECT_GE(hits, total - 1);
 }
 
+// A soft bass note (half the chord's amplitude) under a chord in the tenor:
+// the fifth in C2..B2 under a root-position triad from C3 with the root an
+// octave up, a 6-4 over its bass. The transcription gives the chord's low
+// notes more of the bass register than the soft bass (measured: the bass
+// right in 9 of 12 without the lowest-peak rule), but the bass is the
+// lowest note that stands out in the spectrum, and the bass chroma follows
+// it. (At a third of the chord's amplitude the lowest basses, D2..F#2, fall
+// under bassPeakShare.)
+TEST(ChromaTest, SoftBassUnderALoudTenorChordIsTheBass) {
+    const PianoSynth synth;
+    ChromaConfig without;
+    without.bassPeakShare = 0.0;
+    int hits = 0, hitsWithout = 0, total = 0;
+    for (int root = 0; root < 12; ++root) {
+        const int bass = 36 + mod12(root + 7);
+        const int low = 48 + root;
+        const std::vector<float> x =
+            chordSignal(synth, {bass, low, low + 4, low + 7, low + 12}, 0.0, {0.25, 0.5, 0.5, 0.5, 0.5}, 1.3);
+        const int expected = mod12(bass);
+        hits += argmax(meanChroma(computeChroma(x), 0.25, 1.0).second) == expected ? 1 : 0;
+        hitsWithout += argmax(meanChroma(computeChroma(x, without), 0.25, 1.0).second) == expected ? 1 : 0;
+        ++total;
+    }
+    std::printf("[chroma] soft bass under a tenor chord: bass right %d / %d (%d without the lowest peak)\n", hits,
+                total, hitsWithout);
+    EXPECT_GE(hits, total - 1);
+    EXPECT_GT(hits, hitsWithout);
+}
+
 // A single tone in the treble register (C3..C6, full treble weight): at least
 // 0.6 of the chroma mass on its pitch class. Plain FFT chroma spreads a tone
 // over its partials' pitch classes (3rd harmonic: the fifth, 5th: the major

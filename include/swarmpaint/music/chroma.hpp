@@ -150,6 +150,30 @@ struct ChromaConfig {
     // functions 0.016 at 0.6 (0.1: +0.003, 0.2: +0.006, 0.35: +0.009,
     // 1.0: +0.009).
     double bassFundamentalShare = 0.6;
+    // Audio only, dimensionless in [0, 1] (0 = off): the lowest clear peak
+    // of the spectrum in the bass register is the bass. The transcription
+    // can hand a bass note's energy to other notes (a louder tenor chord, a
+    // ghost below it whose partials it is), so that in the bass chroma the
+    // bass of a 6-4 or a soft left hand under a full chord lost to a tenor
+    // note. A listener hears the lowest note that stands out: the lowest
+    // note of the bass register (bass weight > 0) whose magnitude (as for
+    // bassFundamentalShare) is at least bassPeakShare of the frame's largest
+    // and no smaller than either semitone neighbour's gets bassPeakBoost
+    // times the frame's largest bass-weighted activation added in the bass
+    // chroma. An octave error (a weak fundamental under its second partial)
+    // keeps the pitch class. Below F#2 the FFT bins are wider than a
+    // semitone, and a bass there needs about half the chord's amplitude to
+    // pass. On dev score renders the audio bass pitch class agrees with the
+    // MIDI bass in 60.6 % of the frames (56.9 % without); audio majmin
+    // +0.005, sevenths +0.007, functions +0.007, key -0.004 (one minor
+    // movement read in its relative major) at 0.15 and 5. With boost 1,
+    // share 0.08 / 0.15 / 0.2 / 0.3 / 0.5: majmin +0.001 / +0.003 / +0.002 /
+    // +0.001 / -0.001; at 0.15, boost 0.5 / 2 / 20: +0.002 / +0.004 / +0.005.
+    double bassPeakShare = 0.15;
+    // Dimensionless >= 0: see bassPeakShare. From 5 up the lowest peak is
+    // the bass chroma's strongest pitch class (the lowest-note emphasis
+    // damps the notes above it).
+    double bassPeakBoost = 5.0;
     // MIDI (midiChroma) only, s >= 0: in the bass chroma a note sounds on
     // for up to this long after its release, until a note at or below it,
     // or at most a whole tone above it (the bass moving on by step), begins.
