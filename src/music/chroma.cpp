@@ -150,7 +150,7 @@ void validate(const ChromaConfig& c) {
     require(c.bassLowestEmphasis >= 0.0 && std::isfinite(c.bassLowestEmphasis), "bassLowestEmphasis must be >= 0");
     require(c.bassFundamentalShare >= 0.0 && c.bassFundamentalShare <= 1.0, "bassFundamentalShare must be in [0, 1]");
     require(c.bassPeakShare >= 0.0 && c.bassPeakShare <= 1.0, "bassPeakShare must be in [0, 1]");
-    require(c.bassPeakBoost >= 0.0 && std::isfinite(c.bassPeakBoost), "bassPeakBoost must be >= 0");
+    require(c.bassPeakBoost >= 0.0 && c.bassPeakBoost <= 1000.0, "bassPeakBoost must be in [0, 1000]");
     require(c.silenceRms >= 0.0 && std::isfinite(c.silenceRms), "silenceRms must be >= 0");
 }
 
@@ -546,10 +546,11 @@ void ChromaExtractor::Impl::bassActivations() {
     float largest = 0.0f;
     for (std::size_t a = 0; a < notes; ++a) largest = std::max(largest, bassAct[a] * profiles.bass[a]);
     if (!(largest > 0.0f)) return;   // nothing in the bass register to raise it against
-    for (std::size_t a = 1; a + 1 < notes; ++a) {
+    for (std::size_t a = 0; a < notes; ++a) {
         if (profiles.bass[a] <= 0.0f) continue;
         const float m = noteMagnitude(a);
-        if (m >= peakShare * top && m >= noteMagnitude(a - 1) && m >= noteMagnitude(a + 1)) {
+        const float below = a > 0 ? noteMagnitude(a - 1) : 0.0f;
+        if (m >= peakShare * top && m >= below && m >= noteMagnitude(a + 1)) {
             bassAct[a] += static_cast<float>(cfg.bassPeakBoost) * largest / profiles.bass[a];
             return;
         }

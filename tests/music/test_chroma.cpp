@@ -273,7 +273,11 @@ TEST(ChromaTest, SyntheticChordsTrebleAndBass) {
 // bass chroma discounts it for that: the bass is the third.
 TEST(ChromaTest, GhostRootUnderATenorBassIsNotTheBass) {
     const PianoSynth synth;
-    ChromaConfig without;
+    // The lowest-peak rule (bassPeakShare) off in both, so that this tests
+    // the fundamental check alone: the rule finds the tenor bass too.
+    ChromaConfig with;
+    with.bassPeakShare = 0.0;
+    ChromaConfig without = with;
     without.bassFundamentalShare = 0.0;
     int hits = 0, hitsWithout = 0, total = 0;
     for (int root = 0; root < 12; ++root) {
@@ -282,7 +286,7 @@ TEST(ChromaTest, GhostRootUnderATenorBassIsNotTheBass) {
             const int top = 60 + root;
             const std::vector<float> x = chordSignal(synth, {third, top, top + 7, top + 12}, 0.0, {0.4, 0.5, 0.5, 0.5}, 1.3);
             const int expected = mod12(third);
-            hits += argmax(meanChroma(computeChroma(x), 0.25, 1.0).second) == expected ? 1 : 0;
+            hits += argmax(meanChroma(computeChroma(x, with), 0.25, 1.0).second) == expected ? 1 : 0;
             hitsWithout += argmax(meanChroma(computeChroma(x, without), 0.25, 1.0).second) == expected ? 1 : 0;
             ++total;
         }
@@ -290,6 +294,7 @@ TEST(ChromaTest, GhostRootUnderATenorBassIsNotTheBass) {
     std::printf("[chroma] tenor-bass first inversions: bass right %d / %d (%d without the fundamental check)\n", hits,
                 total, hitsWithout);
     EXPECT_GE(hits, total - 1);
+    EXPECT_GT(hits, hitsWithout);
 }
 
 // A soft bass note (half the chord's amplitude) under a chord in the tenor:
@@ -506,6 +511,10 @@ TEST(ChromaTest, RejectsBadConfiguration) {
     EXPECT_THROW(ChromaExtractor(bad([](ChromaConfig& c) { c.minPitch = 90, c.maxPitch = 80; })), std::invalid_argument);
     EXPECT_THROW(ChromaExtractor(bad([](ChromaConfig& c) { c.bassFundamentalShare = 1.5; })), std::invalid_argument);
     EXPECT_THROW(ChromaExtractor(bad([](ChromaConfig& c) { c.bassFundamentalShare = std::nan(""); })), std::invalid_argument);
+    EXPECT_THROW(ChromaExtractor(bad([](ChromaConfig& c) { c.bassPeakShare = -0.1; })), std::invalid_argument);
+    EXPECT_THROW(ChromaExtractor(bad([](ChromaConfig& c) { c.bassPeakShare = std::nan(""); })), std::invalid_argument);
+    EXPECT_THROW(ChromaExtractor(bad([](ChromaConfig& c) { c.bassPeakBoost = -1.0; })), std::invalid_argument);
+    EXPECT_THROW(ChromaExtractor(bad([](ChromaConfig& c) { c.bassPeakBoost = 1e39; })), std::invalid_argument);
     EXPECT_NO_THROW(ChromaExtractor(bad([](ChromaConfig& c) { c.frameSize = 4096, c.hop = 1024; })));
 }
 

@@ -156,11 +156,14 @@ struct ChromaConfig {
     // ghost below it whose partials it is), so that in the bass chroma the
     // bass of a 6-4 or a soft left hand under a full chord lost to a tenor
     // note. A listener hears the lowest note that stands out: the lowest
-    // note of the bass register (bass weight > 0) whose magnitude (as for
-    // bassFundamentalShare) is at least bassPeakShare of the frame's largest
-    // and no smaller than either semitone neighbour's gets bassPeakBoost
-    // times the frame's largest bass-weighted activation added in the bass
-    // chroma. An octave error (a weak fundamental under its second partial)
+    // note of the bass register (bass weight > 0) whose magnitude at its
+    // fundamental (unwhitened log spectrum, +-1/3 semitone) is at least
+    // bassPeakShare of the frame's largest and no smaller than either
+    // semitone neighbour's gets bassPeakBoost times the frame's largest
+    // bass-weighted activation added to its own bass-weighted activation,
+    // before the lowest-note weighting and the normalisation (a note in the
+    // register's taper gets the same boost as one fully in it). An octave
+    // error (a weak fundamental under its second partial)
     // keeps the pitch class. Below F#2 the FFT bins are wider than a
     // semitone, and a bass there needs about half the chord's amplitude to
     // pass. On dev score renders the audio bass pitch class agrees with the
@@ -170,7 +173,7 @@ struct ChromaConfig {
     // share 0.08 / 0.15 / 0.2 / 0.3 / 0.5: majmin +0.001 / +0.003 / +0.002 /
     // +0.001 / -0.001; at 0.15, boost 0.5 / 2 / 20: +0.002 / +0.004 / +0.005.
     double bassPeakShare = 0.15;
-    // Dimensionless >= 0: see bassPeakShare. From 5 up the lowest peak is
+    // Dimensionless in [0, 1000]: see bassPeakShare. From 5 up the lowest peak is
     // the bass chroma's strongest pitch class (the lowest-note emphasis
     // damps the notes above it).
     double bassPeakBoost = 5.0;
