@@ -265,6 +265,25 @@ TEST(ChromaTest, SyntheticChordsTrebleAndBass) {
     EXPECT_LE(worstTuning, 5.0);
 }
 
+// How often the bass chroma's strongest pitch class (mean over 0.25..1 s)
+// is the expected one, with a rule on (`with`) and off (`without`); the
+// rule must get all but one right, and more than without it.
+struct BassTally {
+    ChromaConfig with, without;
+    int hits = 0, hitsWithout = 0, total = 0;
+
+    void add(const std::vector<float>& x, int expected) {
+        hits += argmax(meanChroma(computeChroma(x, with), 0.25, 1.0).second) == expected ? 1 : 0;
+        hitsWithout += argmax(meanChroma(computeChroma(x, without), 0.25, 1.0).second) == expected ? 1 : 0;
+        ++total;
+    }
+    void check(const char* signals, const char* rule) const {
+        std::printf("[chroma] %s: bass right %d / %d (%d without %s)\n", signals, hits, total, hitsWithout, rule);
+        EXPECT_GE(hits, total - 1);
+        EXPECT_GT(hits, hitsWithout);
+    }
+};
+
 // A first-inversion triad with its bass in the tenor (the third in C3..B3)
 // under the root, fifth and root an octave up (C4 G4 C5 over E3): those
 // upper notes are partials 4, 6 and 8 of the root two octaves down (C2), so
@@ -275,26 +294,18 @@ TEST(ChromaTest, GhostRootUnderATenorBassIsNotTheBass) {
     const PianoSynth synth;
     // The lowest-peak rule (bassPeakShare) off in both, so that this tests
     // the fundamental check alone: the rule finds the tenor bass too.
-    ChromaConfig with;
-    with.bassPeakShare = 0.0;
-    ChromaConfig without = with;
-    without.bassFundamentalShare = 0.0;
-    int hits = 0, hitsWithout = 0, total = 0;
+    BassTally tally;
+    tally.with.bassPeakShare = 0.0;
+    tally.without = tally.with;
+    tally.without.bassFundamentalShare = 0.0;
     for (int root = 0; root < 12; ++root) {
         for (bool minor : {false, true}) {
             const int third = 48 + mod12(root + (minor ? 3 : 4));
             const int top = 60 + root;
-            const std::vector<float> x = chordSignal(synth, {third, top, top + 7, top + 12}, 0.0, {0.4, 0.5, 0.5, 0.5}, 1.3);
-            const int expected = mod12(third);
-            hits += argmax(meanChroma(computeChroma(x, with), 0.25, 1.0).second) == expected ? 1 : 0;
-            hitsWithout += argmax(meanChroma(computeChroma(x, without), 0.25, 1.0).second) == expected ? 1 : 0;
-            ++total;
+            tally.add(chordSignal(synth, {third, top, top + 7, top + 12}, 0.0, {0.4, 0.5, 0.5, 0.5}, 1.3), mod12(third));
         }
     }
-    std::printf("[chroma] tenor-bass first inversions: bass right %d / %d (%d without the fundamental check)\n", hits,
-                total, hitsWithout);
-    EXPECT_GE(hits, total - 1);
-    EXPECT_GT(hits, hitsWithout);
+    tally.check("tenor-bass first inversions", "the fundamental check");
 }
 
 // A soft bass note (half the chord's amplitude) under a chord in the tenor:
@@ -307,23 +318,15 @@ TEST(ChromaTest, GhostRootUnderATenorBassIsNotTheBass) {
 // under bassPeakShare.)
 TEST(ChromaTest, SoftBassUnderALoudTenorChordIsTheBass) {
     const PianoSynth synth;
-    ChromaConfig without;
-    without.bassPeakShare = 0.0;
-    int hits = 0, hitsWithout = 0, total = 0;
+    BassTally tally;
+    tally.without.bassPeakShare = 0.0;
     for (int root = 0; root < 12; ++root) {
         const int bass = 36 + mod12(root + 7);
         const int low = 48 + root;
-        const std::vector<float> x =
-            chordSignal(synth, {bass, low, low + 4, low + 7, low + 12}, 0.0, {0.25, 0.5, 0.5, 0.5, 0.5}, 1.3);
-        const int expected = mod12(bass);
-        hits += argmax(meanChroma(computeChroma(x), 0.25, 1.0).second) == expected ? 1 : 0;
-        hitsWithout += argmax(meanChroma(computeChroma(x, without), 0.25, 1.0).second) == expected ? 1 : 0;
-        ++total;
+        tally.add(chordSignal(synth, {bass, low, low + 4, low + 7, low + 12}, 0.0, {0.25, 0.5, 0.5, 0.5, 0.5}, 1.3),
+                  mod12(bass));
     }
-    std::printf("[chroma] soft bass under a tenor chord: bass right %d / %d (%d without the lowest peak)\n", hits,
-                total, hitsWithout);
-    EXPECT_GE(hits, total - 1);
-    EXPECT_GT(hits, hitsWithout);
+    tally.check("soft bass under a tenor chord", "the lowest peak");
 }
 
 // A single tone in the treble register (C3..C6, full treble weight): at least
