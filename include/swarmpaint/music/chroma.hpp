@@ -163,19 +163,19 @@ struct ChromaConfig {
     // bass-weighted activation added to its own bass-weighted activation,
     // before the lowest-note weighting and the normalisation (a note in the
     // register's taper gets the same boost as one fully in it). An octave
-    // error (a weak fundamental under its second partial)
-    // keeps the pitch class. Below F#2 the FFT bins are wider than a
-    // semitone, and a bass there needs about half the chord's amplitude to
-    // pass. On dev score renders the audio bass pitch class agrees with the
-    // MIDI bass in 60.6 % of the frames (56.9 % without); audio majmin
-    // +0.005, sevenths +0.007, functions +0.007, key -0.004 (one minor
-    // movement read in its relative major) at 0.15 and 5. With boost 1,
-    // share 0.08 / 0.15 / 0.2 / 0.3 / 0.5: majmin +0.001 / +0.003 / +0.002 /
-    // +0.001 / -0.001; at 0.15, boost 0.5 / 2 / 20: +0.002 / +0.004 / +0.005.
+    // error (a weak fundamental under its second partial) keeps the pitch
+    // class. Below F#2 the FFT bins are wider than a semitone, and a bass
+    // there needs about half the chord's amplitude to pass. On dev score
+    // renders the audio bass pitch class agrees with the MIDI bass in 60.6 %
+    // of the frames (56.9 % without); audio majmin +0.005, sevenths +0.007,
+    // functions +0.007, key -0.004 (one minor movement read in its relative
+    // major) at 0.15 and 5. With boost 1, share 0.08 / 0.15 / 0.2 / 0.3 /
+    // 0.5: majmin +0.001 / +0.003 / +0.002 / +0.001 / -0.001; at 0.15, boost
+    // 0.5 / 2 / 20: +0.002 / +0.004 / +0.005.
     double bassPeakShare = 0.15;
-    // Dimensionless in [0, 1000]: see bassPeakShare. From 5 up the lowest peak is
-    // the bass chroma's strongest pitch class (the lowest-note emphasis
-    // damps the notes above it).
+    // Dimensionless in [0, 1000]: see bassPeakShare. From 5 up the lowest
+    // peak is the bass chroma's strongest pitch class (the lowest-note
+    // emphasis damps the notes above it).
     double bassPeakBoost = 5.0;
     // MIDI (midiChroma) only, s >= 0: in the bass chroma a note sounds on
     // for up to this long after its release, until a note at or below it,
