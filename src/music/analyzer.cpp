@@ -251,6 +251,28 @@ double onsetDensity(std::span<const float> envelope, double rate) {
     return static_cast<double>(peaks) * rate / static_cast<double>(n);
 }
 
+double analysisGain(std::span<const float> samples) {
+    const auto block = static_cast<std::size_t>(kAnalysisRate / 2.0);
+    std::vector<double> rms;
+    for (std::size_t i = 0; i < samples.size(); i += block) {
+        const auto part = samples.subspan(i, std::min(block, samples.size() - i));
+        // About the block's mean: a DC offset (a cheap converter) is no loudness.
+        double sum = 0.0, squares = 0.0;
+        for (float v : part) {
+            sum += static_cast<double>(v);
+            squares += static_cast<double>(v) * static_cast<double>(v);
+        }
+        const double n = static_cast<double>(part.size()), mean = sum / n;
+        rms.push_back(std::sqrt(std::max(0.0, squares / n - mean * mean)));
+    }
+    if (rms.empty()) return 1.0;
+    const auto at = rms.begin() + static_cast<std::ptrdiff_t>(0.9 * static_cast<double>(rms.size() - 1));
+    std::nth_element(rms.begin(), at, rms.end());
+    const double level = *at;
+    if (!(level > 0.0) || !std::isfinite(level)) return 1.0;
+    return std::clamp(kAnalysisLevelRms / level, 1.0 / kMaxAnalysisGain, kMaxAnalysisGain);
+}
+
 MusicFeatures extractAudioFeatures(std::span<const float> samples, const ProgressFn& progress,
                                    const ChromaConfig& chromaConfig) {
     MusicFeatures f;
@@ -261,9 +283,13 @@ MusicFeatures extractAudioFeatures(std::span<const float> samples, const Progres
     ChromaExtractor chroma(cc);
     BeatTracker beats;
     f.frames.reserve(samples.size() / kHop + 2);
+    const auto gain = static_cast<float>(analysisGain(samples));
     const std::size_t block = 1u << 16;
+    std::vector<float> scaled(std::min(block, samples.size()));
     for (std::size_t i = 0; i < samples.size(); i += block) {
-        const auto part = samples.subspan(i, std::min(block, samples.size() - i));
+        const auto in = samples.subspan(i, std::min(block, samples.size() - i));
+        const std::span<float> part(scaled.data(), in.size());
+        std::transform(in.begin(), in.end(), part.begin(), [gain](float v) { return gain * v; });
         chroma.process(part);
         beats.process(part);
         chroma.takeFrames(f.frames);

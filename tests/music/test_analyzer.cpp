@@ -76,6 +76,13 @@ double agreement(const Analysis& a, F expected) {
     return static_cast<double>(right) / total;
 }
 
+// The chord of `a` at time t (N between segments).
+Chord chordAt(const Analysis& a, double t) {
+    for (const auto& s : a.segments)
+        if (t >= s.start && t < s.end) return s.chord;
+    return Chord{};
+}
+
 Chord expectedChord(double t) {
     switch (static_cast<int>(t / 2.0) % 4) {
         case 0: case 3: return makeChord(0, ChordQuality::Maj);
@@ -104,6 +111,45 @@ TEST(Analyzer, AudioCadenceGivesChordsAndKey) {
     const Analysis a = analyseAudio(audio);
     EXPECT_EQ(toString(a.globalKey), "C major");
     EXPECT_GE(agreement(a, expectedChord), 0.75);
+}
+
+// A recording is read the same at any level: a quiet microphone, a soft
+// transfer or a loud master give the chords, key and tempo of the same music
+// at the usual level. The synthesised cadence peaks at 0.21 of full scale
+// (-14 dBFS); 1e-3 puts it 60 dB down, where its chord tails fall under the
+// chroma's silence floor (without the gain the chords differ); 30 x takes its
+// peaks past full scale, which float samples carry. Tolerance: the same chord
+// at 95 % of the times checked.
+TEST(Analyzer, LevelDoesNotChangeTheAnalysis) {
+    const auto audio = synth(cadenceMidi());
+    const Analysis usual = analyseAudio(audio);
+    ASSERT_GE(agreement(usual, expectedChord), 0.75);
+    for (const float gain : {1e-3f, 30.0f}) {
+        std::vector<float> scaled(audio);
+        for (float& v : scaled) v *= gain;
+        const Analysis a = analyseAudio(scaled);
+        EXPECT_GE(agreement(a, [&usual](double t) { return chordAt(usual, t); }), 0.95) << "gain " << gain;
+        EXPECT_EQ(toString(a.globalKey), toString(usual.globalKey)) << "gain " << gain;
+        EXPECT_NEAR(a.tempoBpm, usual.tempoBpm, 1e-6 * usual.tempoBpm) << "gain " << gain;
+    }
+}
+
+TEST(Analyzer, AnalysisGainBringsMusicToOneLevelAndLeavesSilence) {
+    const auto audio = synth(cadenceMidi());
+    const double g = analysisGain(audio);
+    ASSERT_GT(g, 0.0);
+    std::vector<float> quiet(audio);
+    for (float& v : quiet) v *= 0.01f;
+    // Tolerance: float rounding of the scaled samples.
+    EXPECT_NEAR(analysisGain(quiet), 100.0 * g, 1e-3 * g);
+    // A DC offset is no loudness.
+    std::vector<float> offset(audio);
+    for (float& v : offset) v += 0.2f;
+    EXPECT_NEAR(analysisGain(offset), g, 1e-3 * g);
+    EXPECT_DOUBLE_EQ(analysisGain(std::vector<float>(44100, 0.0f)), 1.0);
+    EXPECT_DOUBLE_EQ(analysisGain({}), 1.0);
+    // Bounded: dither alone is not raised into music without limit.
+    EXPECT_LE(analysisGain(std::vector<float>(44100, 1e-9f)), kMaxAnalysisGain);
 }
 
 TEST(Analyzer, OnlineStaysCloseToOffline) {

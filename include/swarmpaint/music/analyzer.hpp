@@ -150,7 +150,20 @@ struct MusicFeatures {
 // Samples between chroma frames at kAnalysisRate (46 ms).
 inline constexpr int kChromaHop = 2048;
 
-// Mono samples at kAnalysisRate.
+// Every recording is analysed at one level: its samples are scaled by
+// analysisGain first, so that a quiet microphone or a soft transfer is read
+// as the same music as a loud master. The absolute thresholds downstream
+// (the chroma's silenceRms, the chord model's silenceEnergy, aubio's
+// silence gate) are set for that level; before, a piece played 60 dB down
+// came out as a handful of long chords at half its tempo.
+inline constexpr double kAnalysisLevelRms = 0.03;   // linear full scale (-30 dBFS): the loud passages' RMS
+inline constexpr double kMaxAnalysisGain = 1000.0;  // 60 dB: dither and hum are not raised into music without limit
+// The gain that brings the loud passages of `samples` (the 90th percentile
+// of the RMS about the mean over half-second blocks) to kAnalysisLevelRms, within
+// [1 / kMaxAnalysisGain, kMaxAnalysisGain]; 1 for digital silence or no samples.
+double analysisGain(std::span<const float> samples);
+
+// Mono samples at kAnalysisRate, scaled by analysisGain before analysis.
 // `chroma`: the chroma settings (its sampleRate and hop are set here to
 // kAnalysisRate and kChromaHop).
 MusicFeatures extractAudioFeatures(std::span<const float> samples, const ProgressFn& progress = {},
