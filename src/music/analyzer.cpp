@@ -251,30 +251,37 @@ double onsetDensity(std::span<const float> envelope, double rate) {
     return static_cast<double>(peaks) * rate / static_cast<double>(n);
 }
 
-double analysisGain(std::span<const float> samples) {
+double loudLevel(std::span<const float> samples) {
     const auto block = static_cast<std::size_t>(kAnalysisRate / 2.0);
     std::vector<double> rms;
-    for (std::size_t i = 0; i < samples.size(); i += block) {
-        const auto part = samples.subspan(i, std::min(block, samples.size() - i));
-        // About the block's mean: a DC offset (a cheap converter) is no loudness.
-        double sum = 0.0, squares = 0.0;
-        for (float v : part) {
-            sum += static_cast<double>(v);
-            squares += static_cast<double>(v) * static_cast<double>(v);
-        }
-        const double n = static_cast<double>(part.size()), mean = sum / n;
-        rms.push_back(std::sqrt(std::max(0.0, squares / n - mean * mean)));
+    for (std::size_t i = 0; i < samples.size();) {
+        std::size_t n = std::min(block, samples.size() - i);
+        if (samples.size() - i - n < block / 2) n = samples.size() - i;   // a short last part joins this block
+        const auto part = samples.subspan(i, n);
+        i += n;
+        double mean = 0.0;
+        for (float v : part) mean += static_cast<double>(v);
+        mean /= static_cast<double>(n);
+        double squares = 0.0;
+        for (float v : part) squares += (static_cast<double>(v) - mean) * (static_cast<double>(v) - mean);
+        const double r = std::sqrt(squares / static_cast<double>(n));
+        rms.push_back(std::isfinite(r) ? r : 0.0);   // NaN or Inf samples are no level
     }
-    if (rms.empty()) return 1.0;
-    const auto at = rms.begin() + static_cast<std::ptrdiff_t>(0.9 * static_cast<double>(rms.size() - 1));
+    if (rms.empty()) return 0.0;
+    // Nearest rank: the smallest value with at least 90 % of the blocks at or under it.
+    const auto rank = static_cast<std::size_t>(std::ceil(0.9 * static_cast<double>(rms.size()))) - 1;
+    const auto at = rms.begin() + static_cast<std::ptrdiff_t>(rank);
     std::nth_element(rms.begin(), at, rms.end());
-    const double level = *at;
-    if (!(level > 0.0) || !std::isfinite(level)) return 1.0;
-    return std::clamp(kAnalysisLevelRms / level, 1.0 / kMaxAnalysisGain, kMaxAnalysisGain);
+    return *at;
+}
+
+double gainForLevel(double level) {
+    if (!std::isfinite(level) || !(level >= kNoiseFloorRms)) return 1.0;
+    return kAnalysisLevelRms / level;
 }
 
 MusicFeatures extractAudioFeatures(std::span<const float> samples, const ProgressFn& progress,
-                                   const ChromaConfig& chromaConfig) {
+                                   const ChromaConfig& chromaConfig, double requestedGain) {
     MusicFeatures f;
     f.duration = static_cast<double>(samples.size()) / kAnalysisRate;
     ChromaConfig cc = chromaConfig;
@@ -283,7 +290,7 @@ MusicFeatures extractAudioFeatures(std::span<const float> samples, const Progres
     ChromaExtractor chroma(cc);
     BeatTracker beats;
     f.frames.reserve(samples.size() / kHop + 2);
-    const auto gain = static_cast<float>(analysisGain(samples));
+    const auto gain = static_cast<float>(requestedGain > 0.0 ? requestedGain : analysisGain(samples));
     const std::size_t block = 1u << 16;
     std::vector<float> scaled(std::min(block, samples.size()));
     for (std::size_t i = 0; i < samples.size(); i += block) {
@@ -490,7 +497,7 @@ Analysis analyseFeatures(const MusicFeatures& features, const AnalysisOptions& o
 }
 
 Analysis analyseAudio(std::span<const float> samples, const AnalysisOptions& options, const ProgressFn& progress) {
-    const MusicFeatures f = extractAudioFeatures(samples, progress);
+    const MusicFeatures f = extractAudioFeatures(samples, progress, {}, options.audioGain);
     Analysis a = analyseFeatures(f, options);
     if (progress) progress(1.0);
     return a;

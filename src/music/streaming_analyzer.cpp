@@ -12,6 +12,11 @@ namespace {
 
 std::size_t samplesOf(double seconds) { return static_cast<std::size_t>(std::llround(seconds * kAnalysisRate)); }
 
+// How fast the held level of the loud passages follows a stream that got
+// quieter (a soft movement after a loud one): 6 dB a minute, so a pause of
+// a minute raises its noise by 6 dB at most.
+constexpr double kLevelFallDbPerMinute = 6.0;
+
 }  // namespace
 
 StreamingAnalyzer::StreamingAnalyzer(StreamingConfig config) : m_config(std::move(config)) {
@@ -70,7 +75,11 @@ void StreamingAnalyzer::update(bool final) {
     if (m_window.empty()) return;
     const double offset = static_cast<double>(m_windowStart) / kAnalysisRate;
     const double now = static_cast<double>(m_received) / kAnalysisRate;
-    const Analysis a = analyseAudio(m_window, m_config.analysis);
+    const double fall = std::pow(10.0, -kLevelFallDbPerMinute / 20.0 * m_config.updateSeconds / 60.0);
+    m_loudLevel = std::max(loudLevel(m_window), m_loudLevel * fall);
+    AnalysisOptions options = m_config.analysis;
+    options.audioGain = gainForLevel(m_loudLevel);
+    const Analysis a = analyseAudio(m_window, options);
     ++m_state.updates;
     m_state.key = a.globalKey;
     if (a.tempoBpm > 0.0) m_state.tempoBpm = a.tempoBpm;

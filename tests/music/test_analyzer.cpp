@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -116,15 +117,15 @@ TEST(Analyzer, AudioCadenceGivesChordsAndKey) {
 // A recording is read the same at any level: a quiet microphone, a soft
 // transfer or a loud master give the chords, key and tempo of the same music
 // at the usual level. The synthesised cadence peaks at 0.21 of full scale
-// (-14 dBFS); 1e-3 puts it 60 dB down, where its chord tails fall under the
-// chroma's silence floor (without the gain the chords differ); 30 x takes its
-// peaks past full scale, which float samples carry. Tolerance: the same chord
-// at 95 % of the times checked.
+// (-14 dBFS); 3e-3 puts it 50 dB down, where its frames fall under the
+// chord model's quiet-frame level (without the gain the chords differ); 30 x
+// takes its peaks past full scale, which float samples carry. Tolerance: the
+// same chord at 95 % of the times checked.
 TEST(Analyzer, LevelDoesNotChangeTheAnalysis) {
     const auto audio = synth(cadenceMidi());
     const Analysis usual = analyseAudio(audio);
     ASSERT_GE(agreement(usual, expectedChord), 0.75);
-    for (const float gain : {1e-3f, 30.0f}) {
+    for (const float gain : {3e-3f, 30.0f}) {
         std::vector<float> scaled(audio);
         for (float& v : scaled) v *= gain;
         const Analysis a = analyseAudio(scaled);
@@ -134,22 +135,44 @@ TEST(Analyzer, LevelDoesNotChangeTheAnalysis) {
     }
 }
 
-TEST(Analyzer, AnalysisGainBringsMusicToOneLevelAndLeavesSilence) {
+// Noise at an RMS of `rms`, seeded.
+std::vector<float> noise(double rms, std::size_t n) {
+    std::mt19937 rng(11);
+    std::normal_distribution<float> g(0.0f, static_cast<float>(rms));
+    std::vector<float> out(n);
+    for (float& v : out) v = g(rng);
+    return out;
+}
+
+TEST(Analyzer, AnalysisGainBringsMusicToOneLevelAndLeavesDitherAndSilence) {
     const auto audio = synth(cadenceMidi());
-    const double g = analysisGain(audio);
-    ASSERT_GT(g, 0.0);
+    const double level = loudLevel(audio);
+    // Tolerance: the nearest-rank 90th percentile of 49 half-second blocks
+    // lies between their median and their largest.
+    EXPECT_GT(level, 0.01);
+    EXPECT_LT(level, 0.1);
+    EXPECT_DOUBLE_EQ(analysisGain(audio), kAnalysisLevelRms / level);
     std::vector<float> quiet(audio);
     for (float& v : quiet) v *= 0.01f;
     // Tolerance: float rounding of the scaled samples.
-    EXPECT_NEAR(analysisGain(quiet), 100.0 * g, 1e-3 * g);
-    // A DC offset is no loudness.
+    EXPECT_NEAR(analysisGain(quiet), 100.0 * analysisGain(audio), 1e-4 * analysisGain(quiet));
+    // A DC offset is no loudness, and alone it is no music.
     std::vector<float> offset(audio);
     for (float& v : offset) v += 0.2f;
-    EXPECT_NEAR(analysisGain(offset), g, 1e-3 * g);
+    EXPECT_NEAR(loudLevel(offset), level, 1e-4 * level);
+    EXPECT_DOUBLE_EQ(analysisGain(std::vector<float>(44100, 0.2f)), 1.0);
+    // Noise above the floor is brought up like music (5 %: the sample RMS of
+    // 44100 draws); dither under it, digital silence and nothing stay.
+    EXPECT_NEAR(analysisGain(noise(1e-3, 44100)), kAnalysisLevelRms / 1e-3, 0.05 * kAnalysisLevelRms / 1e-3);
+    EXPECT_DOUBLE_EQ(analysisGain(noise(0.5 * kNoiseFloorRms, 44100)), 1.0);
     EXPECT_DOUBLE_EQ(analysisGain(std::vector<float>(44100, 0.0f)), 1.0);
     EXPECT_DOUBLE_EQ(analysisGain({}), 1.0);
-    // Bounded: dither alone is not raised into music without limit.
-    EXPECT_LE(analysisGain(std::vector<float>(44100, 1e-9f)), kMaxAnalysisGain);
+    EXPECT_DOUBLE_EQ(loudLevel({}), 0.0);
+    // Half a second and a little more is one block: the little more does not
+    // count as a block of its own.
+    std::vector<float> tail(noise(1e-2, 22050 + 1000));
+    std::fill(tail.begin() + 22050, tail.end(), 0.0f);
+    EXPECT_GT(loudLevel(tail), 0.009);
 }
 
 TEST(Analyzer, OnlineStaysCloseToOffline) {

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 namespace swarmpaint::music {
 namespace {
@@ -24,14 +25,15 @@ std::vector<float> progression() {
     return synthesize(m);
 }
 
-std::vector<AnalysedSegment> stream(const std::vector<float>& audio, std::size_t blockSize, StreamingAnalyzer& a) {
+std::vector<AnalysedSegment> stream(const std::vector<float>& audio, std::size_t blockSize, StreamingAnalyzer& a,
+                                    double updateSeconds = 1.0) {
     for (std::size_t i = 0; i < audio.size(); i += blockSize) {
         const std::size_t n = std::min(blockSize, audio.size() - i);
         a.process({std::span<const float>(audio.data() + i, n), static_cast<double>(i) / kAnalysisRate});
         // Never further behind than lag + one update.
         const double now = static_cast<double>(i + n) / kAnalysisRate;
         const double decided = a.decided().empty() ? 0.0 : a.decided().back().end;
-        EXPECT_GE(decided, now - 0.5 - 1.0 - 1e-6) << now;
+        EXPECT_GE(decided, now - 0.5 - updateSeconds - 1e-6) << now;
     }
     a.finish();
     return a.decided();
@@ -74,6 +76,37 @@ TEST(StreamingAnalyzer, SameSegmentsWhateverTheBlocksAndTheRightChords) {
     // takeNew hands each segment out once.
     EXPECT_EQ(small.takeNew().size(), a.size());
     EXPECT_TRUE(small.takeNew().empty());
+}
+
+// A live stream pauses: the room's hum (100 Hz and its harmonics, which
+// read as G major when loud) at an RMS of 6e-5 (-84 dBFS) for 40 s after
+// the progression. Each window alone would be scaled up to the analysis
+// level (gainForLevel), and the hum painted as a chord; the held level of
+// the music keeps it as quiet as it is. Tolerance: after the chord held
+// through the first seconds of the rest, 90 % of the hum's time is N.
+TEST(StreamingAnalyzer, APauseDoesNotRaiseTheRoomToTheMusicsLevel) {
+    auto audio = progression();
+    const std::size_t music = audio.size();
+    const auto hum = static_cast<std::size_t>(40.0 * kAnalysisRate);
+    for (std::size_t i = 0; i < hum; ++i) {
+        const double t = static_cast<double>(i) / kAnalysisRate;
+        double v = 0.0;
+        for (int k = 1; k <= 5; ++k) v += std::sin(2.0 * std::numbers::pi * 100.0 * k * t) / k;
+        audio.push_back(static_cast<float>(6e-5 * v / std::sqrt(0.5 * (1.0 + 0.25 + 1.0 / 9 + 1.0 / 16 + 1.0 / 25))));
+    }
+    StreamingConfig config;
+    config.updateSeconds = 2.0;
+    StreamingAnalyzer a(config);
+    const auto segments = stream(audio, 44100, a, config.updateSeconds);
+    const double from = static_cast<double>(music) / kAnalysisRate + 10.0;
+    double n = 0.0, total = 0.0;
+    for (const auto& s : segments) {
+        const double d = std::max(0.0, s.end - std::max(s.start, from));
+        total += d;
+        if (s.chord.isNoChord()) n += d;
+    }
+    ASSERT_NEAR(total, 30.0, 0.1);
+    EXPECT_GE(n / total, 0.9);
 }
 
 TEST(StreamingAnalyzer, SilenceIsNoChordAndBadConfigsAreRefused) {

@@ -107,6 +107,10 @@ struct AnalysisOptions {
     double maxSpanSeconds = 0.5;  // s: longer inter-beat gaps are cut into spans this long at most
     ChordModelConfig chords;
     KeyConfig keys;
+    // Audio: > 0 scales the samples by this instead of their analysisGain
+    // (the streaming analyser holds one level across its windows, so that a
+    // pause does not raise the room's noise to the music's level).
+    double audioGain = 0.0;
 };
 
 struct AnalysedSegment {
@@ -150,24 +154,31 @@ struct MusicFeatures {
 // Samples between chroma frames at kAnalysisRate (46 ms).
 inline constexpr int kChromaHop = 2048;
 
-// Every recording is analysed at one level: its samples are scaled by
-// analysisGain first, so that a quiet microphone or a soft transfer is read
-// as the same music as a loud master. The absolute thresholds downstream
-// (the chroma's silenceRms, the chord model's silenceEnergy, aubio's
-// silence gate) are set for that level; before, a piece played 60 dB down
-// came out as a handful of long chords at half its tempo.
-inline constexpr double kAnalysisLevelRms = 0.03;   // linear full scale (-30 dBFS): the loud passages' RMS
-inline constexpr double kMaxAnalysisGain = 1000.0;  // 60 dB: dither and hum are not raised into music without limit
-// The gain that brings the loud passages of `samples` (the 90th percentile
-// of the RMS about the mean over half-second blocks) to kAnalysisLevelRms, within
-// [1 / kMaxAnalysisGain, kMaxAnalysisGain]; 1 for digital silence or no samples.
-double analysisGain(std::span<const float> samples);
+// Every recording is analysed at one level: its samples are scaled first so
+// that a quiet microphone or a soft transfer is read as the same music as a
+// loud master. The absolute thresholds downstream (the chroma's silenceRms,
+// the chord model's silenceEnergy, aubio's silence gate) hold at that level.
+inline constexpr double kAnalysisLevelRms = 0.03;   // linear, full scale = 1 (-30 dBFS): the loud passages' RMS
+// A loud-passage level under this (-86 dBFS, just above 16-bit dither) is no
+// music to bring up: gainForLevel leaves it as it is. So the largest gain is
+// kAnalysisLevelRms / kNoiseFloorRms = 600 (56 dB).
+inline constexpr double kNoiseFloorRms = 5e-5;
+// RMS (full scale = 1) of the loud passages of `samples`: over half-second
+// blocks (a last part shorter than half a block joins the one before), the
+// RMS about each block's mean (a DC offset is no loudness), and of those the
+// 90th percentile (nearest rank). 0 for no samples.
+double loudLevel(std::span<const float> samples);
+// kAnalysisLevelRms / level, or 1 when the level is under kNoiseFloorRms or
+// not finite.
+double gainForLevel(double level);
+inline double analysisGain(std::span<const float> samples) { return gainForLevel(loudLevel(samples)); }
 
-// Mono samples at kAnalysisRate, scaled by analysisGain before analysis.
+// Mono samples at kAnalysisRate, scaled by `gain` before analysis (0: by
+// analysisGain(samples)).
 // `chroma`: the chroma settings (its sampleRate and hop are set here to
 // kAnalysisRate and kChromaHop).
 MusicFeatures extractAudioFeatures(std::span<const float> samples, const ProgressFn& progress = {},
-                                   const ChromaConfig& chroma = {});
+                                   const ChromaConfig& chroma = {}, double gain = 0.0);
 // MIDI: chroma from the notes; beats from the tempo map when the notes sit on
 // its grid (a score), else tracked from the note onsets (a performance).
 MusicFeatures extractMidiFeatures(const MidiFile& midi);

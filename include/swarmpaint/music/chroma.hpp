@@ -191,7 +191,9 @@ struct ChromaConfig {
     ChromaNormalisation normalisation = ChromaNormalisation::Max;
     // RMS amplitude (full scale = 1) between minPitch and maxPitch below which a
     // frame is silent: chroma all 0, the NNLS warm start cleared, the tuning
-    // estimate not updated. 1e-5 = -100 dBFS, under 16-bit dither.
+    // estimate not updated. 1e-5 = -100 dBFS, under 16-bit dither. The
+    // analyser feeds samples already scaled to one level (analyzer.hpp,
+    // kAnalysisLevelRms): there it is 70 dB under the music's loud passages.
     double silenceRms = 1e-5;
 };
 
@@ -200,7 +202,7 @@ struct ChromaFrame {
     std::array<float, 12> treble{};  // pitch classes C..B, normalised (see ChromaConfig)
     std::array<float, 12> bass{};    // pitch classes C..B, normalised
     // Audio: RMS amplitude (full scale = 1) of the frame between minPitch and
-    // maxPitch, Hann weighted. MIDI: sum over sounding notes of
+    // maxPitch, Hann weighted (of the scaled samples, in the analyser). MIDI: sum over sounding notes of
     // velocity / 127 times their decay envelope (0..1). 0 = silence.
     float energy = 0;
 };

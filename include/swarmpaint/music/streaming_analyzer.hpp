@@ -71,6 +71,11 @@ private:
     std::size_t m_received = 0;          // samples so far
     std::size_t m_nextUpdate = 0;        // absolute sample index of the next update
     double m_decidedUntil = 0.0;         // s: the end of the last decided segment
+    // RMS (full scale = 1) of the loud passages heard so far, falling by
+    // 6 dB a minute while the stream is quieter: each window is
+    // analysed at gainForLevel of it, so a pause keeps the music's gain
+    // instead of raising the room's noise to the music's level.
+    double m_loudLevel = 0.0;
     std::vector<AnalysedSegment> m_decided;
     std::size_t m_handedOut = 0;
     LiveMusicState m_state;
