@@ -88,10 +88,21 @@ ChordModel::ChordModel(const ChordModelConfig& config) : m_config(config) {
         const PitchClassMask tones = c.isNoChord() ? PitchClassMask{0xFFF} : c.pitchClasses();
         const int n = std::popcount(static_cast<unsigned>(tones));
         const int bass = c.bassPitchClass();
+        // Each tone's share of the chord's part of the profile.
+        std::array<double, 12> weight{};
+        double weights = 0.0;
+        for (int i = 0; i < 12; ++i) {
+            if (!(tones & (1u << i))) continue;
+            const int interval = (i - c.root + 12) % 12;
+            const bool triadTone = interval == 0 || interval == 3 || interval == 4 || (interval >= 6 && interval <= 8);
+            weight[static_cast<std::size_t>(i)] =
+                triadTone || c.isNoChord() || isSymmetric(c.quality) ? 1.0 : config.extensionToneWeight;
+            weights += weight[static_cast<std::size_t>(i)];
+        }
         for (int i = 0; i < 12; ++i) {
             const bool in = tones & (1u << i);
             const double q = c.isNoChord() ? 1.0 / 12.0
-                             : in          ? (1.0 - config.toneFloor) / n
+                             : in          ? (1.0 - config.toneFloor) * weight[static_cast<std::size_t>(i)] / weights
                                            : config.toneFloor / (12 - n);
             const double r = c.isNoChord() ? 1.0 / 12.0
                              : i == bass   ? 1.0 - config.bassFloor

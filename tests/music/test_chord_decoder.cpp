@@ -115,6 +115,37 @@ TEST(ChordDecoder, TriadIsNotReadAsASeventh) {
     EXPECT_GE(frameAccuracy(decodeChords(model, p.frames), p), 0.95);
 }
 
+// Index of `c` among the model's states.
+std::size_t stateOf(const ChordModel& model, const Chord& c) {
+    for (std::size_t s = 0; s < model.stateCount(); ++s)
+        if (model.chord(s) == c) return s;
+    ADD_FAILURE() << toHarte(c) << " is no state";
+    return 0;
+}
+
+// The seventh is one voice over a doubled triad: G B D with F at a third of
+// their strength, over G. With the tones beyond the triad weighing 0.7 of
+// the others, G:7 gains on G:maj against equal weights (its profile asks less
+// of the F and more of G B D); the symmetric dim7 is left as it was.
+// Tolerance: 0.05 of log-likelihood per frame (the gain here is 0.13).
+TEST(ChordDecoder, AToneBeyondTheTriadWeighsLessInItsProfile) {
+    ChordModelConfig equal;
+    equal.extensionToneWeight = 1.0;
+    const ChordModel lighter, flat(equal);
+    ASSERT_DOUBLE_EQ(lighter.config().extensionToneWeight, 0.7);
+    ChromaFrame f;
+    f.treble = {0, 0, 0.9f, 0, 0, 0.3f, 0, 0.9f, 0, 0, 0, 0.9f};   // D F G B
+    f.bass[7] = 1.0f;
+    f.energy = 0.1f;
+    std::vector<double> a(lighter.stateCount()), b(flat.stateCount());
+    lighter.emissions(f, a);
+    flat.emissions(f, b);
+    const Chord g7 = makeChord(7, ChordQuality::Dom7), g = makeChord(7, ChordQuality::Maj);
+    const Chord bDim7 = makeChord(11, ChordQuality::Dim7);
+    EXPECT_GT(a[stateOf(lighter, g7)] - a[stateOf(lighter, g)], b[stateOf(flat, g7)] - b[stateOf(flat, g)] + 0.05);
+    EXPECT_DOUBLE_EQ(a[stateOf(lighter, bDim7)], b[stateOf(flat, bDim7)]);
+}
+
 TEST(ChordDecoder, SilenceIsNoChord) {
     const ChordModel model;
     std::vector<ChromaFrame> frames(40);
@@ -481,7 +512,13 @@ TEST(ChordPosteriors, ReadingsOfOneHarmonyPoolTheirEvidence) {
     // C D E G B and a weak F over a bass split between C and G. C:maj is the
     // single likeliest state, but the readings of G (G, G7, G/B, G/D ...)
     // together hold more of the posterior, so the posterior decoder says G.
-    const ChordModel model;
+    // With equal tone weights: the default's lighter seventh already makes
+    // G:7 the likeliest single state here, and no F level keeps both
+    // halves of the case (at 0.2-0.3 of the others C wins the pooled mass
+    // too), so the mechanism is shown on the profile the case was made for.
+    ChordModelConfig equalTones;
+    equalTones.extensionToneWeight = 1.0;
+    const ChordModel model(equalTones);
     const std::vector<ChromaSpan> spans{halfSecondSpan({1.0f, 0, 1.0f, 0, 1.0f, 0.4f, 0, 1.0f, 0, 0, 0, 1.0f}, {{0, 1.0f}, {7, 1.0f}})};
     const auto viterbi = decodeChordSpans(model, spans);
     const auto posterior = decodeChordSpansPosterior(model, spans);
