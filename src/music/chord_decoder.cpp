@@ -64,6 +64,7 @@ ChordModel::ChordModel(const ChordModelConfig& config) : m_config(config) {
     SP_ASSERT(config.bassFloor > 0.0 && config.bassFloor < 1.0, "bassFloor in (0, 1)");
     SP_ASSERT(config.meanChordSeconds > config.frameSeconds, "chords last longer than a frame");
     SP_ASSERT(config.noChordFlatHigh > config.noChordFlatLow, "flatness range increasing");
+    SP_ASSERT(config.extensionToneWeight > 0.0 && std::isfinite(config.extensionToneWeight), "extensionToneWeight > 0");
     // A root-motion bonus, not a penalty: the Viterbi step may let a move in
     // from the best state without it, which only agrees with the posterior
     // decoder's sum over every move when no move is worse than that.

@@ -144,6 +144,12 @@ TEST(ChordDecoder, AToneBeyondTheTriadWeighsLessInItsProfile) {
     const Chord bDim7 = makeChord(11, ChordQuality::Dim7);
     EXPECT_GT(a[stateOf(lighter, g7)] - a[stateOf(lighter, g)], b[stateOf(flat, g7)] - b[stateOf(flat, g)] + 0.05);
     EXPECT_DOUBLE_EQ(a[stateOf(lighter, bDim7)], b[stateOf(flat, bDim7)]);
+    // Triads, the diminished one with its flat fifth too, are as they were;
+    // the half-diminished seventh and the added sixth are not.
+    for (const Chord& c : {g, makeChord(11, ChordQuality::Dim), makeChord(2, ChordQuality::Min)})
+        EXPECT_DOUBLE_EQ(a[stateOf(lighter, c)], b[stateOf(flat, c)]) << toHarte(c);
+    for (const Chord& c : {makeChord(11, ChordQuality::Hdim7), makeChord(2, ChordQuality::Min6)})
+        EXPECT_NE(a[stateOf(lighter, c)], b[stateOf(flat, c)]) << toHarte(c);
 }
 
 TEST(ChordDecoder, SilenceIsNoChord) {
@@ -514,8 +520,9 @@ TEST(ChordPosteriors, ReadingsOfOneHarmonyPoolTheirEvidence) {
     // together hold more of the posterior, so the posterior decoder says G.
     // With equal tone weights: the default's lighter seventh already makes
     // G:7 the likeliest single state here, and no F level keeps both
-    // halves of the case (at 0.2-0.3 of the others C wins the pooled mass
-    // too), so the mechanism is shown on the profile the case was made for.
+    // halves of the case with any margin (at 0.2-0.3 of the others C wins
+    // the pooled mass too), so the mechanism is shown on the profile the
+    // case was made for.
     ChordModelConfig equalTones;
     equalTones.extensionToneWeight = 1.0;
     const ChordModel model(equalTones);

@@ -48,7 +48,7 @@ struct ChordModelConfig {
     bool bassByPresence = true;
     double toneFloor = 0.2;          // share of the treble profile outside the chord's tones (real chroma carries passing notes and partials)
     // Weight of a tone beyond the triad (the seventh, the added sixth, the
-    // sus4's fourth) in its chord's share of the treble profile, against 1
+    // sus4's fourth, the sus2's second) in its chord's share of the treble profile, against 1
     // for the root, third and fifth: it is one voice, often a passing or
     // suspended one, where the triad's tones are doubled. Not for dim7 and
     // aug, whose tones are all alike. Dev functions / sevenths audio +0.004 /
