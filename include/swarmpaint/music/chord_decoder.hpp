@@ -10,8 +10,8 @@
 // with t, b the frame's treble and bass chroma scaled to sum 1, p how much
 // of the frame has a bass at all, q(c) the chord's tone profile (1 - floor
 // spread over its tones, a tone beyond the triad weighing
-// extensionToneWeight of the others, floor over the rest) and r(c) its bass profile
-// (1 - bassFloor on the bass pitch class). A chord
+// extensionToneWeight of the others, floor over the rest) and r(c) its bass
+// profile (1 - bassFloor on the bass pitch class). A chord
 // with more tones spreads its profile thinner, so a triad that sounds as a
 // triad is not read as a seventh (Occam). N has flat profiles, and quiet
 // frames favour it through an energy term.
@@ -48,10 +48,10 @@ struct ChordModelConfig {
     bool bassByPresence = true;
     double toneFloor = 0.2;          // share of the treble profile outside the chord's tones (real chroma carries passing notes and partials)
     // Weight of a tone beyond the triad (the seventh, the added sixth, the
-    // sus4's fourth, the sus2's second) in its chord's share of the treble profile, against 1
-    // for the root, third and fifth: it is one voice, often a passing or
-    // suspended one, where the triad's tones are doubled. Not for dim7 and
-    // aug, whose tones are all alike. Dev functions / sevenths audio +0.004 /
+    // sus4's fourth, the sus2's second) in its chord's share of the treble
+    // profile, against 1 for the root, third and fifth: it is one voice,
+    // often a passing or suspended one, where the triad's tones are doubled.
+    // Not for dim7 and aug, whose tones are all alike. Dev functions / sevenths audio +0.004 /
     // +0.003 (0.6 and 0.8 alike), online +0.003 / +0.003, MIDI +0.003 /
     // +0.003, TimGM6mb renders +0.002 / +0.002; majmin +0.001.
     double extensionToneWeight = 0.7;

@@ -202,8 +202,9 @@ struct ChromaFrame {
     std::array<float, 12> treble{};  // pitch classes C..B, normalised (see ChromaConfig)
     std::array<float, 12> bass{};    // pitch classes C..B, normalised
     // Audio: RMS amplitude (full scale = 1) of the frame between minPitch and
-    // maxPitch, Hann weighted (of the scaled samples, in the analyser). MIDI: sum over sounding notes of
-    // velocity / 127 times their decay envelope (0..1). 0 = silence.
+    // maxPitch, Hann weighted (of the scaled samples, in the analyser). MIDI:
+    // sum over sounding notes of velocity / 127 times their decay envelope
+    // (0..1). 0 = silence.
     float energy = 0;
 };
 
