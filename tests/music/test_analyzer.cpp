@@ -233,16 +233,11 @@ TEST(Analyzer, CausalDecoderKnowsTheSixFourOnlyOnceTheDominantIsHeard) {
     online.online = true;
     online.lagSeconds = 0.5;
     const Analysis a = analyseMidi(m, online);
-    auto chordAt = [&a](double t) {
-        for (const auto& s : a.segments)
-            if (t >= s.start && t < s.end) return toHarte(s.chord);
-        return std::string("-");
-    };
     int early = 0, late = 0;
     for (int rep = 0; rep < 4; ++rep) {
         const double sixFour = 10.0 * rep + 4.0;   // the I64 sounds over [sixFour, sixFour + 2)
-        early += chordAt(sixFour + 0.8) == "C:maj/5";
-        late += chordAt(sixFour + 1.8) == "G:maj";
+        early += toHarte(chordAt(a, sixFour + 0.8)) == "C:maj/5";
+        late += toHarte(chordAt(a, sixFour + 1.8)) == "G:maj";
     }
     EXPECT_GE(early, 3);
     EXPECT_GE(late, 3);
