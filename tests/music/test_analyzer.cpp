@@ -12,6 +12,7 @@
 #include <random>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace swarmpaint::music {
@@ -173,6 +174,76 @@ TEST(Analyzer, AnalysisGainBringsMusicToOneLevelAndLeavesDitherAndSilence) {
     std::vector<float> tail(noise(1e-2, 22050 + 1000));
     std::fill(tail.begin() + 22050, tail.end(), 0.0f);
     EXPECT_GT(loudLevel(tail), 0.009);
+}
+
+// A room around the piano: Schroeder's reverberator (four parallel feedback
+// combs, 32-37 ms, with a 60 dB decay over `rt60` s, then two allpasses),
+// `wet` times the reverberation added to the dry sound.
+std::vector<float> inARoom(const std::vector<float>& dry, double rt60, float wet) {
+    std::vector<float> tail(dry.size(), 0.0f);
+    for (const std::size_t delay : {1422u, 1491u, 1557u, 1617u}) {
+        const auto g = static_cast<float>(std::pow(10.0, -3.0 * static_cast<double>(delay) / (rt60 * kAnalysisRate)));
+        std::vector<float> line(delay, 0.0f);
+        for (std::size_t i = 0; i < dry.size(); ++i) {
+            const float y = line[i % delay];
+            line[i % delay] = dry[i] + g * y;
+            tail[i] += 0.25f * y;
+        }
+    }
+    for (const std::size_t delay : {225u, 556u}) {
+        std::vector<float> line(delay, 0.0f);
+        for (std::size_t i = 0; i < tail.size(); ++i) {
+            const float held = line[i % delay];
+            const float y = held - 0.5f * tail[i];
+            line[i % delay] = tail[i] + 0.5f * y;
+            tail[i] = y;
+        }
+    }
+    std::vector<float> out(dry);
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] += wet * tail[i];
+    return out;
+}
+// A small microphone or loudspeaker: `x` through a second-order Butterworth
+// high-pass at `hz` twice (24 dB an octave under it: a C3's fundamental
+// loses 15 dB at 200 Hz, a G2's 27 dB).
+std::vector<float> thin(std::vector<float> x, double hz) {
+    const double w = 2.0 * std::numbers::pi * hz / kAnalysisRate, alpha = std::sin(w) / std::numbers::sqrt2;
+    const double a0 = 1.0 + alpha, b0 = (1.0 + std::cos(w)) / 2.0 / a0, b1 = -2.0 * b0;
+    const double a1 = -2.0 * std::cos(w) / a0, a2 = (1.0 - alpha) / a0;
+    for (int pass = 0; pass < 2; ++pass) {
+        double x1 = 0, x2 = 0, y1 = 0, y2 = 0;
+        for (float& v : x) {
+            const double in = v, y = b0 * in + b1 * x1 + b0 * x2 - a1 * y1 - a2 * y2;
+            x2 = x1;
+            x1 = in;
+            y2 = y1;
+            y1 = y;
+            v = static_cast<float>(y);
+        }
+    }
+    return x;
+}
+
+// Recordings are not clean renders. The cadence in a reverberant room (RT60
+// 1.2 s, the reverberation as loud as the sound), with noise 20 dB under its
+// loud passages, and through a thin microphone that loses the bass
+// fundamentals, is read as the clean cadence is. Tolerance: the same chord
+// 90 % of the times checked (the room blurs each change by a tenth of a
+// second or two), the same key.
+TEST(Analyzer, ARoomNoiseAndAThinMicrophoneKeepTheChords) {
+    const auto audio = synth(cadenceMidi());
+    const Analysis clean = analyseAudio(audio);
+    ASSERT_GE(agreement(clean, expectedChord), 0.75);
+    std::vector<float> noisy(audio);
+    const auto hiss = noise(0.1 * loudLevel(audio), audio.size());
+    for (std::size_t i = 0; i < noisy.size(); ++i) noisy[i] += hiss[i];
+    const std::pair<const char*, std::vector<float>> versions[] = {
+        {"room", inARoom(audio, 1.2, 1.0f)}, {"noise", noisy}, {"thin", thin(audio, 200.0)}};
+    for (const auto& [what, recording] : versions) {
+        const Analysis a = analyseAudio(recording);
+        EXPECT_GE(agreement(a, [&clean](double t) { return chordAt(clean, t); }), 0.9) << what;
+        EXPECT_EQ(toString(a.globalKey), toString(clean.globalKey)) << what;
+    }
 }
 
 TEST(Analyzer, OnlineStaysCloseToOffline) {
