@@ -4,6 +4,8 @@
 #include "swarmpaint/core/quiet_stderr.hpp"
 #include "swarmpaint/music/audio_stream.hpp"
 
+// AUBIO_UNSTABLE: for aubio's libsndfile source by name (Source below).
+#define AUBIO_UNSTABLE 1
 #include <aubio/aubio.h>
 
 #include <algorithm>
@@ -123,6 +125,56 @@ SourcePtr openSource(const std::string& path, uint_t rate, std::string& errors) 
     return source;
 }
 
+struct SndfileDeleter {
+    void operator()(aubio_source_sndfile_t* source) const { del_aubio_source_sndfile(source); }
+};
+using SndfilePtr = std::unique_ptr<aubio_source_sndfile_t, SndfileDeleter>;
+
+// The decoder of one file. aubio's generic source tries libav first, and
+// aubio 0.4.9's libav source converts each decoded packet into a buffer of
+// 16384 samples over all channels and drops the rest: a 6-channel FLAC (4096
+// frames a packet) came out at 2/3 of its length, an 8-channel one at 1/2, a
+// stereo WavPack at 37 %, chopped and without a word. So a file libsndfile
+// reads (FLAC, Ogg Vorbis, AIFF, MP3, ...) is read through aubio's libsndfile
+// source at its own rate; WAV (which libav reads whole, in small packets),
+// pipes and what libsndfile cannot read go through the generic source.
+class Source {
+public:
+    // rate 0: the file's own rate. `libsndfileFirst`: try libsndfile before
+    // the generic source; `errors` gets the generic source's log.
+    static Source open(const std::string& path, uint_t rate, bool libsndfileFirst, std::string& errors) {
+        Source s;
+        if (libsndfileFirst) {
+            const CaptureAubioErrors capture;
+            const QuietStderr quiet;
+            s.m_sndfile.reset(new_aubio_source_sndfile(path.c_str(), rate, kSourceHop));
+            if (s.m_sndfile) return s;
+        }
+        s.m_generic = openSource(path, rate, errors);
+        return s;
+    }
+    explicit operator bool() const { return m_generic || m_sndfile; }
+    bool isSndfile() const { return m_sndfile != nullptr; }
+    uint_t rate() const {
+        return m_sndfile ? aubio_source_sndfile_get_samplerate(m_sndfile.get()) : aubio_source_get_samplerate(m_generic.get());
+    }
+    uint_t channels() const {
+        return m_sndfile ? aubio_source_sndfile_get_channels(m_sndfile.get()) : aubio_source_get_channels(m_generic.get());
+    }
+    uint_t durationFrames() const {
+        return m_sndfile ? aubio_source_sndfile_get_duration(m_sndfile.get()) : aubio_source_get_duration(m_generic.get());
+    }
+    // Up to block->length frames of every channel into `block`; `got` = how many.
+    void read(fmat_t* block, uint_t* got) {
+        if (m_sndfile) aubio_source_sndfile_do_multi(m_sndfile.get(), block, got);
+        else aubio_source_do_multi(m_generic.get(), block, got);
+    }
+
+private:
+    SourcePtr m_generic;
+    SndfilePtr m_sndfile;
+};
+
 bool readAt(int fd, unsigned char* out, std::size_t size, off_t offset) {
     return ::pread(fd, out, size, offset) == static_cast<ssize_t>(size);
 }
@@ -138,10 +190,11 @@ std::uint32_t le32(const unsigned char* p) {
 // chunk's byte rate), whatever the file holds: aubio reports the length of
 // what is there for PCM, so a file cut short is only seen here. 0 for other
 // formats, damaged headers and the "unknown length" sizes streaming writers
-// leave (0 and 0xFFFFFFFF).
-double checkWavHeader(int fd, const std::string& path) {
+// leave (0 and 0xFFFFFFFF). `isWav`: the file starts as a RIFF WAVE does.
+double checkWavHeader(int fd, const std::string& path, bool& isWav) {
     unsigned char riff[12];
-    if (!readAt(fd, riff, sizeof riff, 0) || std::memcmp(riff, "RIFF", 4) != 0 || std::memcmp(riff + 8, "WAVE", 4) != 0) return 0.0;
+    isWav = readAt(fd, riff, sizeof riff, 0) && std::memcmp(riff, "RIFF", 4) == 0 && std::memcmp(riff + 8, "WAVE", 4) == 0;
+    if (!isWav) return 0.0;
     std::uint32_t bytesPerSecond = 0;
     off_t pos = 12;
     for (int chunk = 0; chunk < 64; ++chunk) {
@@ -167,8 +220,10 @@ double checkWavHeader(int fd, const std::string& path) {
 
 // What the file system says before aubio tries: a missing or unreadable file,
 // a directory, an empty file; and a WAV header aubio would mishandle.
-// Returns what checkWavHeader does (0 when it does not apply).
-double checkReadable(const std::string& path) {
+// Returns what checkWavHeader does (0 when it does not apply); `otherFormat`:
+// a regular file that is no RIFF WAVE (a pipe is read once, by one decoder).
+double checkReadable(const std::string& path, bool& otherFormat) {
+    otherFormat = false;
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);   // a FIFO must not block here
     if (fd < 0) throw InputError(path, "", "cannot open audio file: " + errnoText(errno));
     struct Closer {
@@ -179,7 +234,11 @@ double checkReadable(const std::string& path) {
     if (::fstat(fd, &st) != 0) throw InputError(path, "", "cannot open audio file: " + errnoText(errno));
     if (S_ISDIR(st.st_mode)) throw InputError(path, "", "cannot open audio file: it is a directory");
     if (S_ISREG(st.st_mode) && st.st_size == 0) throw InputError(path, "", "audio file is empty");
-    return S_ISREG(st.st_mode) ? checkWavHeader(fd, path) : 0.0;
+    if (!S_ISREG(st.st_mode)) return 0.0;
+    bool isWav = false;
+    const double wavSeconds = checkWavHeader(fd, path, isWav);
+    otherFormat = !isWav;
+    return wavSeconds;
 }
 
 // ------------------------------------------------------------ built-in resampler
@@ -429,7 +488,7 @@ private:
 
 struct AudioFileReader::Impl {
     AudioInfo info;
-    SourcePtr source;
+    Source source;
     MatrixPtr block;                 // channels x kSourceHop
     std::vector<float> mono;         // the last block mixed down
     std::size_t monoPos = 0;
@@ -448,7 +507,7 @@ struct AudioFileReader::Impl {
 
 void AudioFileReader::Impl::pullBlock() {
     uint_t got = 0;
-    aubio_source_do_multi(source.get(), block.get(), &got);
+    source.read(block.get(), &got);
     got = std::min(got, kSourceHop);
     const auto channels = static_cast<std::size_t>(info.channels);
     const float scale = 1.0f / static_cast<float>(channels);
@@ -471,22 +530,23 @@ void AudioFileReader::Impl::pullBlock() {
 AudioFileReader::AudioFileReader(const std::string& path, ResampleMethod method) : m_impl(std::make_unique<Impl>()) {
     Impl& d = *m_impl;
     d.info.path = path;
-    const double wavSeconds = checkReadable(path);
+    bool otherFormat = false;
+    const double wavSeconds = checkReadable(path, otherFormat);
 
     std::string errors;
-    SourcePtr native = openSource(path, 0, errors);
+    Source native = Source::open(path, 0, otherFormat, errors);
     if (!native) {
         const std::string reason = aubioReason(errors);
         throw InputError(path, "", "not an audio file that can be decoded" + (reason.empty() ? "" : " (" + reason + ")"));
     }
-    const uint_t fileRate = aubio_source_get_samplerate(native.get());
-    const uint_t channels = aubio_source_get_channels(native.get());
+    const uint_t fileRate = native.rate();
+    const uint_t channels = native.channels();
     if (fileRate == 0) throw InputError(path, "", "audio file has a sample rate of 0 Hz");
     if (channels == 0) throw InputError(path, "", "audio file has no channels");
     if (channels > 65535) throw InputError(path, "", "audio file has " + std::to_string(channels) + " channels, more than 65535");
     d.info.fileRate = fileRate;
     d.info.channels = static_cast<int>(channels);
-    d.info.duration = static_cast<double>(aubio_source_get_duration(native.get())) / fileRate;
+    d.info.duration = static_cast<double>(native.durationFrames()) / fileRate;
     d.announcedSeconds = std::max(d.info.duration, wavSeconds);
     d.expected = static_cast<std::size_t>(std::llround(d.info.duration * kAnalysisRate));
 
@@ -494,10 +554,10 @@ AudioFileReader::AudioFileReader(const std::string& path, ResampleMethod method)
     if (fileRate == analysisRate) {
         d.source = std::move(native);
     } else {
-        if (method == ResampleMethod::Automatic) {
-            SourcePtr converted = openSource(path, analysisRate, errors);
-            if (converted && aubio_source_get_samplerate(converted.get()) == analysisRate &&
-                aubio_source_get_channels(converted.get()) == channels) {
+        // aubio converts only through the generic source (libav's resampler).
+        if (method == ResampleMethod::Automatic && !native.isSndfile()) {
+            Source converted = Source::open(path, analysisRate, false, errors);
+            if (converted && converted.rate() == analysisRate && converted.channels() == channels) {
                 d.source = std::move(converted);
                 d.aubioResamples = true;
             }

@@ -520,6 +520,30 @@ TEST(AudioFormats, OtherContainersThroughSox) {
     }
 }
 
+TEST(AudioFormats, MultichannelFlacIsReadWhole) {
+    // aubio's libav source keeps 16384 samples of each decoded packet over
+    // all channels: FLAC packets of 4096 frames lost a third at 6 channels
+    // and half at 8, silently. Such files go through libsndfile.
+    if (std::system("command -v sox >/dev/null 2>&1") != 0) GTEST_SKIP() << "sox not installed";
+    const fs::path dir = testing::scratchDir("audio_multichannel_flac");
+    for (const int channels : {6, 8}) {
+        const fs::path wav = dir / ("tone" + std::to_string(channels) + ".wav");
+        const fs::path flac = dir / ("tone" + std::to_string(channels) + ".flac");
+        writeWav(wav.string(), interleave(std::vector<Samples>(static_cast<std::size_t>(channels), sine(96000, 440.0, 0.5, 2.0))),
+                 channels, 96000);
+        const std::string command = "sox '" + wav.string() + "' '" + flac.string() + "' >/dev/null 2>&1";
+        ASSERT_EQ(std::system(command.c_str()), 0) << command;
+        std::string truncation;
+        const Samples out = readAudioFile(flac.string(), {}, &truncation);
+        // Tolerance: the resampler's edges, 2 %.
+        EXPECT_NEAR(static_cast<double>(out.size()), 2.0 * kAnalysisRate, 0.02 * kAnalysisRate) << channels;
+        EXPECT_EQ(truncation, "") << channels;
+        const std::size_t from = out.size() / 10, to = out.size() - out.size() / 10;
+        EXPECT_NEAR(zeroCrossingFrequency(out, kAnalysisRate, from, to), 440.0, 0.5) << channels;
+        EXPECT_NEAR(sineAmplitude(out, from, to), 0.5, 0.5 * 0.01) << channels;
+    }
+}
+
 // ------------------------------------------------------------ streaming
 
 class CollectingSink : public AudioSink {

@@ -6,19 +6,27 @@
 // analysers downstream see one format.
 //
 // Formats: whatever this build of aubio decodes. On Debian 12 aubio 0.4.9 is
-// built with libavcodec (tried first), libsndfile and its own WAV reader, and
-// reads WAV (16/24-bit PCM, 32-bit float), AIFF, FLAC, Ogg Vorbis, Opus, MP3
-// and AAC/M4A. Note that libavcodec may print its own diagnostics on stderr
-// (e.g. "Estimating duration from bitrate") which we cannot silence without
-// linking it ourselves; aubio's own error lines are caught and folded into the
-// InputError message instead.
+// built with libavcodec, libsndfile and its own WAV reader, and reads WAV
+// (16/24-bit PCM, 32-bit float), AIFF, FLAC, Ogg Vorbis, Opus, MP3 and
+// AAC/M4A. A WAV file goes through aubio's generic source (libavcodec first);
+// any other file through aubio's libsndfile source when libsndfile reads it
+// (here AIFF, FLAC, Ogg Vorbis and MP3), because aubio's libavcodec source
+// drops what does not fit its per-packet buffer of 16384 samples over all
+// channels (a 6-channel FLAC lost a third of every packet). What libsndfile
+// does not read (AAC/M4A, WavPack, ...) goes through libavcodec; a WavPack
+// file, whose packets are large, still comes out short, with the truncation
+// warning. libavcodec may print its own diagnostics on stderr (e.g.
+// "Estimating duration from bitrate") which we cannot silence without
+// linking it ourselves; aubio's own error lines are caught and folded into
+// the InputError message instead.
 //
 // Rate conversion (default: Builtin, so an analysis gives the same result on
 // every machine whatever aubio was built with, and keeps the file's last
-// samples): ResampleMethod::Automatic lets aubio convert (it does here,
-// through libswresample for the libavcodec source); if aubio cannot open the
-// file at kAnalysisRate but can at its own rate, or with
-// ResampleMethod::Builtin, our own Kaiser-windowed sinc resampler converts
+// samples): ResampleMethod::Automatic lets aubio convert the files its
+// generic source reads (it does here, through libswresample); for files read
+// through libsndfile, when aubio cannot open the file at kAnalysisRate but
+// can at its own rate, or with ResampleMethod::Builtin, our own
+// Kaiser-windowed sinc resampler converts
 // (zero phase, flat to ~19.4 kHz at 44.1 kHz output, about 90 dB rejection at
 // and above the lower rate's Nyquist frequency). aubio's conversion drops the
 // last few milliseconds of the file (its filter is not flushed: 16 samples for
