@@ -19,9 +19,10 @@ packages=(
     nlohmann-json3-dev
     libgtest-dev libgmock-dev libbenchmark-dev
     xvfb xauth
+    sox             # the audio-format tests write FLAC, Ogg Vorbis and AIFF with it
 )
 if [ "${1:-}" = "--with-eval" ]; then
-    packages+=(fluidsynth fluid-soundfont-gm sox python3-numpy python3-mido python3-mir-eval)
+    packages+=(fluidsynth fluid-soundfont-gm python3-numpy python3-mido python3-mir-eval)   # sox is above
 fi
 
 missing=()
