@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <mutex>
 #include <numbers>
 #include <numeric>
@@ -148,9 +149,24 @@ public:
             const CaptureAubioErrors capture;
             const QuietStderr quiet;
             s.m_sndfile.reset(new_aubio_source_sndfile(path.c_str(), rate, kSourceHop));
-            if (s.m_sndfile) return s;
+        }
+        if (s.m_sndfile) {
+            s.m_durationFrames = aubio_source_sndfile_get_duration(s.m_sndfile.get());
+            // libsndfile's "unknown" (SF_COUNT_MAX, e.g. a truncated Ogg file)
+            // comes out of aubio's int as 0xFFFFFFFF; a length over 2^31
+            // frames is one too. Then the generic source's estimate stands
+            // (0 when it has none), for the progress and the truncation note.
+            if (s.m_durationFrames > static_cast<uint_t>(std::numeric_limits<std::int32_t>::max())) {
+                std::string ignored;
+                const SourcePtr probe = openSource(path, rate, ignored);
+                s.m_durationFrames = probe && aubio_source_get_samplerate(probe.get()) == s.rate()
+                                         ? aubio_source_get_duration(probe.get())
+                                         : 0;
+            }
+            return s;
         }
         s.m_generic = openSource(path, rate, errors);
+        if (s.m_generic) s.m_durationFrames = aubio_source_get_duration(s.m_generic.get());
         return s;
     }
     explicit operator bool() const { return m_generic || m_sndfile; }
@@ -161,9 +177,7 @@ public:
     uint_t channels() const {
         return m_sndfile ? aubio_source_sndfile_get_channels(m_sndfile.get()) : aubio_source_get_channels(m_generic.get());
     }
-    uint_t durationFrames() const {
-        return m_sndfile ? aubio_source_sndfile_get_duration(m_sndfile.get()) : aubio_source_get_duration(m_generic.get());
-    }
+    uint_t durationFrames() const { return m_durationFrames; }   // 0: not known
     // Up to block->length frames of every channel into `block`; `got` = how many.
     void read(fmat_t* block, uint_t* got) {
         if (m_sndfile) aubio_source_sndfile_do_multi(m_sndfile.get(), block, got);
@@ -173,6 +187,7 @@ public:
 private:
     SourcePtr m_generic;
     SndfilePtr m_sndfile;
+    uint_t m_durationFrames = 0;
 };
 
 bool readAt(int fd, unsigned char* out, std::size_t size, off_t offset) {

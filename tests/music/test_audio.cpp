@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <numbers>
 #include <random>
 #include <string>
@@ -529,8 +530,15 @@ TEST(AudioFormats, MultichannelFlacIsReadWhole) {
     for (const int channels : {6, 8}) {
         const fs::path wav = dir / ("tone" + std::to_string(channels) + ".wav");
         const fs::path flac = dir / ("tone" + std::to_string(channels) + ".flac");
-        writeWav(wav.string(), interleave(std::vector<Samples>(static_cast<std::size_t>(channels), sine(96000, 440.0, 0.5, 2.0))),
-                 channels, 96000);
+        // Channel c at amplitude 0.1 (c + 1): the mono mix is their mean, so a
+        // reader that took one channel for all would be seen too.
+        std::vector<Samples> tracks;
+        double mean = 0.0;
+        for (int c = 0; c < channels; ++c) {
+            tracks.push_back(sine(96000, 440.0, 0.1 * (c + 1), 2.0));
+            mean += 0.1 * (c + 1) / channels;
+        }
+        writeWav(wav.string(), interleave(tracks), channels, 96000);
         const std::string command = "sox '" + wav.string() + "' '" + flac.string() + "' >/dev/null 2>&1";
         ASSERT_EQ(std::system(command.c_str()), 0) << command;
         std::string truncation;
@@ -540,8 +548,34 @@ TEST(AudioFormats, MultichannelFlacIsReadWhole) {
         EXPECT_EQ(truncation, "") << channels;
         const std::size_t from = out.size() / 10, to = out.size() - out.size() / 10;
         EXPECT_NEAR(zeroCrossingFrequency(out, kAnalysisRate, from, to), 440.0, 0.5) << channels;
-        EXPECT_NEAR(sineAmplitude(out, from, to), 0.5, 0.5 * 0.01) << channels;
+        EXPECT_NEAR(sineAmplitude(out, from, to), mean, mean * 0.01) << channels;
     }
+}
+
+TEST(AudioFormats, ATruncatedOggFileHasNoMadeUpLength) {
+    // libsndfile cannot tell the length of an Ogg file cut short and aubio
+    // turned its "unknown" into 97,000 s: the reader reserved 17 GB for it.
+    // The length must be the generic decoder's estimate or unknown, never
+    // more than the file held before it was cut.
+    if (std::system("command -v sox >/dev/null 2>&1") != 0) GTEST_SKIP() << "sox not installed";
+    const fs::path dir = testing::scratchDir("audio_truncated_ogg");
+    const fs::path wav = dir / "tone.wav", ogg = dir / "tone.ogg", cut = dir / "cut.ogg";
+    writeWav(wav.string(), interleave({sine(44100, 440.0, 0.5, 20.0), sine(44100, 440.0, 0.5, 20.0)}), 2, 44100);
+    const std::string command = "sox '" + wav.string() + "' '" + ogg.string() + "' >/dev/null 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    {
+        std::ifstream in(ogg, std::ios::binary);
+        std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        ASSERT_GT(bytes.size(), 1000u);
+        std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+    }
+    AudioFileReader reader(cut.string());
+    EXPECT_LE(reader.expectedFrames(), static_cast<std::size_t>(20.0 * kAnalysisRate) + 1);
+    EXPECT_LE(reader.info().duration, 20.0);
+    const Samples out = readAudioFile(cut.string());
+    // About half of the 20 s (Vorbis packs the steady tone evenly).
+    EXPECT_GT(static_cast<double>(out.size()), 5.0 * kAnalysisRate);
+    EXPECT_LT(static_cast<double>(out.size()), 15.0 * kAnalysisRate);
 }
 
 // ------------------------------------------------------------ streaming
