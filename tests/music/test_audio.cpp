@@ -499,16 +499,23 @@ TEST(AudioErrors, CutShortFileIsNoted) {
     }
 }
 
+// sox converts test files into other containers; it is installed with the
+// test dependencies (scripts/install-deps.sh), and tests skip without it.
+bool haveSox() { return std::system("command -v sox >/dev/null 2>&1") == 0; }
+// True when sox wrote `to` from `from` (the format from the extension).
+bool soxConvert(const fs::path& from, const fs::path& to) {
+    const std::string command = "sox '" + from.string() + "' '" + to.string() + "' >/dev/null 2>&1";
+    return std::system(command.c_str()) == 0;
+}
+
 TEST(AudioFormats, OtherContainersThroughSox) {
-    // Only where sox is installed (it is on the development machine).
-    if (std::system("command -v sox >/dev/null 2>&1") != 0) GTEST_SKIP() << "sox not installed";
+    if (!haveSox()) GTEST_SKIP() << "sox not installed";
     const fs::path dir = testing::scratchDir("audio_formats");
     const fs::path wav = dir / "tone.wav";
     writeWav(wav.string(), interleave({sine(48000, 440.0, 0.5, 2.0), sine(48000, 440.0, 0.5, 2.0)}), 2, 48000);
     for (const char* ext : {"flac", "ogg", "aiff"}) {
         const fs::path other = dir / (std::string("tone.") + ext);
-        const std::string command = "sox '" + wav.string() + "' '" + other.string() + "' >/dev/null 2>&1";
-        if (std::system(command.c_str()) != 0) {
+        if (!soxConvert(wav, other)) {
             std::cout << "  [formats] sox cannot write " << ext << "\n";
             continue;
         }
@@ -525,7 +532,7 @@ TEST(AudioFormats, MultichannelFlacIsReadWhole) {
     // aubio's libav source keeps 16384 samples of each decoded packet over
     // all channels: FLAC packets of 4096 frames lost a third at 6 channels
     // and half at 8, silently. Such files go through libsndfile.
-    if (std::system("command -v sox >/dev/null 2>&1") != 0) GTEST_SKIP() << "sox not installed";
+    if (!haveSox()) GTEST_SKIP() << "sox not installed";
     const fs::path dir = testing::scratchDir("audio_multichannel_flac");
     for (const int channels : {6, 8}) {
         const fs::path wav = dir / ("tone" + std::to_string(channels) + ".wav");
@@ -539,8 +546,7 @@ TEST(AudioFormats, MultichannelFlacIsReadWhole) {
             mean += 0.1 * (c + 1) / channels;
         }
         writeWav(wav.string(), interleave(tracks), channels, 96000);
-        const std::string command = "sox '" + wav.string() + "' '" + flac.string() + "' >/dev/null 2>&1";
-        ASSERT_EQ(std::system(command.c_str()), 0) << command;
+        ASSERT_TRUE(soxConvert(wav, flac)) << flac;
         std::string truncation;
         const Samples out = readAudioFile(flac.string(), {}, &truncation);
         // Tolerance: the resampler's edges, 2 %.
@@ -557,12 +563,11 @@ TEST(AudioFormats, ATruncatedOggFileHasNoMadeUpLength) {
     // turned its "unknown" into 97,000 s: the reader reserved 17 GB for it.
     // The length must be the generic decoder's estimate or unknown, never
     // more than the file held before it was cut.
-    if (std::system("command -v sox >/dev/null 2>&1") != 0) GTEST_SKIP() << "sox not installed";
+    if (!haveSox()) GTEST_SKIP() << "sox not installed";
     const fs::path dir = testing::scratchDir("audio_truncated_ogg");
     const fs::path wav = dir / "tone.wav", ogg = dir / "tone.ogg", cut = dir / "cut.ogg";
     writeWav(wav.string(), interleave({sine(44100, 440.0, 0.5, 20.0), sine(44100, 440.0, 0.5, 20.0)}), 2, 44100);
-    const std::string command = "sox '" + wav.string() + "' '" + ogg.string() + "' >/dev/null 2>&1";
-    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    ASSERT_TRUE(soxConvert(wav, ogg)) << ogg;
     {
         std::ifstream in(ogg, std::ios::binary);
         std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
