@@ -125,6 +125,8 @@ const char* const kSynthUsage = R"(Usage: swarmpaint synth MIDI --out FILE.wav [
 
 Plays a Standard MIDI file through swarmpaint's own additive piano-like
 synthesiser into a mono 16-bit WAV at 44.1 kHz (what --via-audio analyses).
+Every channel plays piano except General MIDI's drum channel 10, which
+plays a small drum kit.
 )";
 
 const char* const kWheelUsage = R"(Usage: swarmpaint wheel --out FILE.png [--key KEY] [--size PIXELS] [--mapping FILE]

@@ -689,15 +689,20 @@ std::vector<ChromaFrame> midiChroma(const MidiFile& midi, double hop, double sam
     };
     const NoteProfiles p = makeProfiles(profiles, firstPitch, static_cast<int>(noteCount));
     std::vector<float> activity(count * noteCount, 0.0f);
-    for (const MidiNote& note : midi.notes) addNote(activity, note, note.end);
+    // Drums (General MIDI channel 10) have no pitch class: they are rhythm only.
+    std::vector<std::size_t> pitched;
+    pitched.reserve(midi.notes.size());
+    for (std::size_t i = 0; i < midi.notes.size(); ++i) {
+        if (!isPercussion(midi.notes[i])) pitched.push_back(i);
+    }
+    for (std::size_t i : pitched) addNote(activity, midi.notes[i], midi.notes[i].end);
     // The bass grid: notes held on after their release (midiBassHoldSeconds)
     // until a note at or below them, or a step above, begins.
     const double hold = std::max(0.0, profiles.midiBassHoldSeconds);
     std::vector<float> bassActivity;
     if (hold > 0.0) {
         bassActivity.assign(count * noteCount, 0.0f);
-        std::vector<std::size_t> order(midi.notes.size());
-        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+        std::vector<std::size_t> order = pitched;
         std::stable_sort(order.begin(), order.end(),
                          [&](std::size_t a, std::size_t b) { return midi.notes[a].start < midi.notes[b].start; });
         // A note struck within this of another counts as the same onset (a chord).

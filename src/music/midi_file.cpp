@@ -333,12 +333,22 @@ MidiFile Parser::parse() {
     if (out.format == 2) failHeader("format 2 (independent sequences) is not supported, only formats 0 and 1");
     if (out.format > 2) failHeader("unknown format " + std::to_string(out.format) + " (expected 0 or 1)");
     if (division & 0x8000u) {
+        // SMPTE time division: the high byte is minus the frame rate, the low
+        // byte ticks per frame; ticks are then a fixed clock, and tempo events
+        // only say where the quarter notes fall.
         const unsigned fps = 256u - (division >> 8);
-        failHeader("SMPTE time division (" + std::to_string(fps) + " frames per second, " +
-                   std::to_string(division & 0xFFu) + " ticks per frame) is not supported, only ticks per quarter note");
+        const unsigned perFrame = division & 0xFFu;
+        if (fps != 24 && fps != 25 && fps != 29 && fps != 30) {
+            failHeader("SMPTE time division with " + std::to_string(fps) +
+                       " frames per second (a MIDI file may use 24, 25, 29 or 30)");
+        }
+        if (perFrame == 0) failHeader("SMPTE time division with 0 ticks per frame");
+        // 29 stands for 29.97 (drop-frame NTSC time code).
+        out.ticksPerSecond = (fps == 29 ? 30000.0 / 1001.0 : static_cast<double>(fps)) * perFrame;
+    } else {
+        if (division == 0) failHeader("time division of 0 ticks per quarter note");
+        out.ticksPerQuarter = static_cast<int>(division);
     }
-    if (division == 0) failHeader("time division of 0 ticks per quarter note");
-    out.ticksPerQuarter = static_cast<int>(division);
 
     // Chunks: MTrk chunks up to the announced count; others skipped; what follows ignored.
     std::size_t pos = 8 + std::size_t{headerLength};
@@ -372,6 +382,7 @@ MidiFile Parser::parse() {
 
     // The tempo map: all tracks merged, the last event on a tick wins.
     const double tpq = out.ticksPerQuarter;
+    const double tps = out.ticksPerSecond;   // > 0: SMPTE clock, tempo events time nothing
     std::stable_sort(m_tempos.begin(), m_tempos.end(),
                      [](const TickTempo& a, const TickTempo& b) { return a.tick < b.tick; });
     for (const TickTempo& t : m_tempos) {
@@ -384,13 +395,16 @@ MidiFile Parser::parse() {
     std::vector<TempoChange> map;   // with 120 BPM from tick 0 when the file sets no tempo there
     if (out.tempos.empty() || out.tempos.front().tick != 0) map.push_back({0.0, 0, kDefaultMicrosecondsPerQuarter});
     for (TempoChange& t : out.tempos) {
-        if (!map.empty()) {
+        if (tps > 0.0) {
+            t.time = static_cast<double>(t.tick) / tps;
+        } else if (!map.empty()) {
             const TempoChange& prev = map.back();
             t.time = prev.time + static_cast<double>(t.tick - prev.tick) * prev.microsecondsPerQuarter / (1e6 * tpq);
         }
         map.push_back(t);
     }
-    const auto seconds = [&map, tpq](long long tick) {
+    const auto seconds = [&map, tpq, tps](long long tick) {
+        if (tps > 0.0) return static_cast<double>(tick) / tps;
         auto it = std::upper_bound(map.begin(), map.end(), tick,
                                    [](long long value, const TempoChange& t) { return value < t.tick; });
         const TempoChange& seg = *(it - 1);

@@ -3,6 +3,7 @@
 #include "swarmpaint/music/analyzer.hpp"
 #include "swarmpaint/music/audio.hpp"
 #include "swarmpaint/music/midi_file.hpp"
+#include "swarmpaint/music/synth.hpp"
 
 #include <gtest/gtest.h>
 
@@ -113,6 +114,40 @@ TEST(Analyzer, AudioCadenceGivesChordsAndKey) {
     const Analysis a = analyseAudio(audio);
     EXPECT_EQ(toString(a.globalKey), "C major");
     EXPECT_GE(agreement(a, expectedChord), 0.75);
+}
+
+// A drum beat on General MIDI's channel 10 (bass drum and snare on the
+// beats, hi-hat on the eighths, a crash at each bar) under the cadence: the
+// MIDI path reads the same chords as without it, and the same notes through
+// the product's synthesiser, drums and all, keep the audio path's chords
+// and key (tolerance as for the drum-less cadence) and give the drums' tempo.
+MidiFile withRockBeat(MidiFile m) {
+    for (int eighth = 0; eighth < static_cast<int>(m.duration / 0.25); ++eighth) {
+        const double t = 0.25 * eighth;
+        m.notes.push_back({t, t + 0.1, 42, 70, kPercussionChannel, 0});
+        if (eighth % 2 == 0) m.notes.push_back({t, t + 0.1, (eighth / 2) % 2 == 0 ? 36 : 38, 110, kPercussionChannel, 0});
+        if (eighth == 0) m.notes.push_back({t, t + 0.1, 49, 90, kPercussionChannel, 0});
+    }
+    std::stable_sort(m.notes.begin(), m.notes.end(), [](const MidiNote& a, const MidiNote& b) { return a.start < b.start; });
+    return m;
+}
+
+TEST(Analyzer, DrumsAreRhythmNotHarmony) {
+    const MidiFile plain = cadenceMidi();
+    const MidiFile drummed = withRockBeat(plain);
+    const Analysis a = analyseMidi(plain), b = analyseMidi(drummed);
+    EXPECT_EQ(toString(b.globalKey), "C major");
+    ASSERT_EQ(a.segments.size(), b.segments.size());
+    for (std::size_t i = 0; i < a.segments.size(); ++i) EXPECT_EQ(a.segments[i].chord, b.segments[i].chord) << "segment " << i;
+
+    const Analysis heard = analyseAudio(synthesize(drummed));
+    EXPECT_EQ(toString(heard.globalKey), "C major");
+    EXPECT_GE(agreement(heard, expectedChord), 0.75);
+    // One chord to the bar of four is slow harmony for the level choice (it
+    // expects about two beats to a chord), so half time is a fair reading
+    // too; any other level is not (the scorer's Acc2 without 3x and 1/3).
+    const double level = heard.tempoBpm / 120.0;
+    EXPECT_TRUE(std::abs(level - 1.0) < 0.04 || std::abs(level - 0.5) < 0.02) << heard.tempoBpm << " BPM";
 }
 
 // A recording is read the same at any level: a quiet microphone, a soft

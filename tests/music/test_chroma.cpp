@@ -656,6 +656,34 @@ TEST(ChromaTest, MidiBassHoldsTheLowestNoteOfABrokenChord) {
     }
 }
 
+// General MIDI's channel 10 is drums: its note numbers name instruments (36
+// a bass drum, 38 a snare, 42 a hi-hat), not the C2, D2 and F#2 they would be
+// on any other channel. A C major chord under a drum beat gives the chord's
+// chroma alone, treble and bass, frame for frame.
+TEST(ChromaTest, MidiDrumsHaveNoPitchClass) {
+    MidiFile chord;
+    for (int p : {48, 64, 67, 72}) chord.notes.push_back({0.0, 2.0, p, 80, 0, 0});
+    chord.duration = 2.0;
+    MidiFile withDrums = chord;
+    for (int beat = 0; beat < 8; ++beat) {
+        const double t = 0.25 * beat;
+        withDrums.notes.push_back({t, t + 0.05, 42, 90, kPercussionChannel, 0});
+        withDrums.notes.push_back({t, t + 0.05, beat % 2 == 0 ? 36 : 38, 110, kPercussionChannel, 0});
+    }
+    const auto plain = midiChroma(chord, 2048, kSampleRate);
+    const auto drummed = midiChroma(withDrums, 2048, kSampleRate);
+    ASSERT_EQ(plain.size(), drummed.size());
+    for (std::size_t i = 0; i < plain.size(); ++i) {
+        EXPECT_EQ(plain[i].treble, drummed[i].treble) << "frame " << i;
+        EXPECT_EQ(plain[i].bass, drummed[i].bass) << "frame " << i;
+        EXPECT_EQ(plain[i].energy, drummed[i].energy) << "frame " << i;
+    }
+    // The same notes on another channel are pitches.
+    MidiFile pitched = withDrums;
+    for (MidiNote& n : pitched.notes) n.channel = 0;
+    EXPECT_NE(midiChroma(pitched, 2048, kSampleRate)[5].bass, plain[5].bass);
+}
+
 // midiChroma: frame-wise cosine similarity of the treble chroma and agreement
 // of the bass maximum over the sounding frames.
 TEST(ChromaTest, MidiChromaAgreesWithAudioChroma) {

@@ -191,6 +191,33 @@ TEST(MidiRead, TempoChangeMidPiece) {
     EXPECT_NEAR(f.duration, 2.5, kExact);
 }
 
+// SMPTE time division: 25 frames per second x 40 ticks per frame is 1000
+// ticks a second whatever the tempo events say; they only place the quarter
+// notes (and give the tempo map its times). 29 frames means 29.97 (NTSC).
+TEST(MidiRead, SmpteTimeDivisionIsAFixedClock) {
+    Track t;
+    t.tempo(0, 1000000).on(500, 0, 60).off(1000, 0, 60).tempo(0, 250000).on(1000, 0, 64).off(500, 0, 64).end();
+    const MidiFile m = parse(smf(0, 0xE728u, {t}));   // high byte -25, low byte 40
+    EXPECT_DOUBLE_EQ(m.ticksPerSecond, 1000.0);
+    ASSERT_EQ(m.notes.size(), 2u);
+    EXPECT_NEAR(m.notes[0].start, 0.5, kExact);
+    EXPECT_NEAR(m.notes[0].end, 1.5, kExact);
+    EXPECT_NEAR(m.notes[1].start, 2.5, kExact);
+    EXPECT_NEAR(m.notes[1].end, 3.0, kExact);
+    EXPECT_NEAR(m.duration, 3.0, kExact);
+    ASSERT_EQ(m.tempos.size(), 2u);
+    EXPECT_NEAR(m.tempos[1].time, 1.5, kExact);
+    EXPECT_DOUBLE_EQ(m.tempos[1].microsecondsPerQuarter, 250000.0);
+
+    Track u;
+    u.on(0, 0, 60).off(3000, 0, 60).end();
+    const MidiFile ntsc = parse(smf(1, 0xE364u, {u}));   // -29 frames, 100 ticks per frame
+    EXPECT_NEAR(ntsc.ticksPerSecond, 3000000.0 / 1001.0, 1e-9);
+    EXPECT_NEAR(ntsc.notes[0].end, 1.001, 1e-9);
+    // A metrical file says 0.
+    EXPECT_EQ(parse(smf(1, 480, {u})).ticksPerSecond, 0.0);
+}
+
 TEST(MidiRead, TempoEventsInOtherTracksApplyToAll) {
     // Format 1: track 0 has a first tempo, track 2 (after the notes' track) a change.
     Track conductor;
@@ -412,11 +439,12 @@ TEST(MidiBadInput, Format2Rejected) {
     EXPECT_TRUE(mentions(parseError(smf(7, 480, {t})), {"unknown format 7"}));
 }
 
-TEST(MidiBadInput, SmpteDivisionRejected) {
+TEST(MidiBadInput, SmpteDivisionWithAnUnknownFrameRate) {
     Track t;
     t.end();
-    // -25 frames per second, 40 ticks per frame
-    EXPECT_TRUE(mentions(parseError(smf(1, 0xE728u, {t})), {"SMPTE", "25 frames per second", "not supported"}));
+    // -23 frames per second, 40 ticks per frame: no such time code
+    EXPECT_TRUE(mentions(parseError(smf(1, 0xE928u, {t})), {"SMPTE", "23 frames per second"}));
+    EXPECT_TRUE(mentions(parseError(smf(1, 0xE700u, {t})), {"SMPTE", "0 ticks per frame"}));
     EXPECT_TRUE(mentions(parseError(smf(1, 0, {t})), {"0 ticks per quarter"}));
 }
 

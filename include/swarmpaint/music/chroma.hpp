@@ -277,7 +277,8 @@ std::vector<ChromaFrame> computeChroma(std::span<const float> samples, const Chr
 // covering half of it counts half), to its pitch's activation. The activations
 // then become treble and bass chroma exactly as the audio path's notes do (the
 // same register profiles, lowest-note emphasis and normalisation, from
-// `profiles`; notes outside minPitch..maxPitch are ignored). hop in samples.
+// `profiles`; notes outside minPitch..maxPitch and drums, isPercussion(), are
+// ignored). hop in samples.
 std::vector<ChromaFrame> midiChroma(const MidiFile& midi, double hop, double sampleRate,
                                     const ChromaConfig& profiles = symbolicChromaConfig());
 

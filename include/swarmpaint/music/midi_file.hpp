@@ -2,10 +2,10 @@
 // Standard MIDI Files (SMF): reading the notes, tempo map and signatures of a
 // piece, and writing a piece back out.
 //
-// Reading accepts format 0 and format 1 files with a ticks-per-quarter-note
-// time division. Rejected with swarmpaint::InputError: format 2 (independent
-// sequences, no shared timeline), SMPTE time division (frames per second and
-// ticks per frame), and any structural damage: a file that is empty, not MIDI,
+// Reading accepts format 0 and format 1 files, timed in ticks per quarter
+// note or in SMPTE frames (24, 25, 29.97 or 30 frames per second, ticks per
+// frame). Rejected with swarmpaint::InputError: format 2 (independent
+// sequences, no shared timeline), other SMPTE frame rates, and any structural damage: a file that is empty, not MIDI,
 // truncated, has a chunk or event length past the end of its data, a
 // variable-length quantity over 4 bytes, a data byte with no status before it,
 // an undefined status byte, or a malformed tempo, time or key signature event.
@@ -18,7 +18,13 @@
 //
 // Timing: all tempo events of all tracks form one tempo map (120 BPM until the
 // first one); when several fall on one tick, the last one (track order, then
-// file order) counts. Ticks become seconds through that map.
+// file order) counts. Ticks become seconds through that map; in a file with
+// SMPTE time division they are a fixed clock instead, and the tempo map only
+// places the quarter notes (each TempoChange at its tick's time).
+//
+// Percussion: by General MIDI, channel 10 (index 9) plays unpitched drums;
+// its notes are read like any other (isPercussion() tells them apart), so
+// the rhythm keeps them and the harmony can leave them out.
 //
 // Notes: note-on with velocity 0 is a note-off. A note-off closes the earliest
 // open note of its pitch and channel in its track (first in, first out); a
@@ -44,6 +50,11 @@ struct MidiNote {
     int track = 0;          // index of the MTrk chunk, from 0
 };
 
+// General MIDI's percussion channel (channel 10, counted from 1): its note
+// numbers pick drums, not pitches.
+constexpr int kPercussionChannel = 9;
+inline bool isPercussion(const MidiNote& note) { return note.channel == kPercussionChannel; }
+
 struct TempoChange {
     double time = 0.0;                       // seconds
     long long tick = 0;                      // ticks from the start of the piece
@@ -64,7 +75,11 @@ struct KeySignatureEvent {
 
 struct MidiFile {
     int format = 1;                 // 0 or 1 as read; writeMidi always writes 1
-    int ticksPerQuarter = 480;      // time division, ticks per quarter note, 1..32767
+    int ticksPerQuarter = 480;      // time division, ticks per quarter note, 1..32767 (480 when read from SMPTE)
+    // > 0: the file was timed by SMPTE frames, this many ticks per second
+    // (frames per second x ticks per frame); 0: by ticksPerQuarter and the
+    // tempo map. writeMidi ignores it (it writes ticks per quarter).
+    double ticksPerSecond = 0.0;
     std::vector<MidiNote> notes;    // sorted by start, then pitch (then channel, track, end)
     std::vector<TempoChange> tempos;                  // sorted by tick, one per tick
     std::vector<TimeSignatureEvent> timeSignatures;   // sorted by time

@@ -8,7 +8,10 @@
 // piano's slight stretch (f_k = k f0 sqrt(1 + B k^2)), amplitudes falling as
 // 1 / k^1.2 and brighter with velocity, each decaying exponentially (higher
 // partials and higher notes faster), a 4 ms attack and an exponential release
-// after the note ends. Deterministic: the same piece gives the same samples.
+// after the note ends. Notes on General MIDI's drum channel (isPercussion)
+// are drums instead: a swept sine body and a noise burst for each hit, by
+// the General MIDI drum map (bass drum, snare, toms, hi-hats, cymbals; other
+// percussion as a short click). Deterministic: the same piece gives the same samples.
 
 #include "swarmpaint/music/midi_file.hpp"
 
