@@ -22,7 +22,10 @@ namespace {
 
 nlohmann::json toJson(const music::Analysis& a) {
     nlohmann::json j;
-    j["key"] = music::toString(a.globalKey);
+    // Silence, noise or drums alone: no key (null), not the default C major.
+    const bool keyed = music::hasKey(a);
+    const auto keyJson = [keyed](const music::Key& k) { return keyed ? nlohmann::json(music::toString(k)) : nlohmann::json(); };
+    j["key"] = keyJson(a.globalKey);
     j["tempo_bpm"] = a.tempoBpm;
     j["duration_s"] = a.duration;
     auto curve = nlohmann::json::array();
@@ -30,14 +33,16 @@ nlohmann::json toJson(const music::Analysis& a) {
     j["tempo_curve"] = curve;
     j["beats"] = a.beats;
     auto keys = nlohmann::json::array();
-    for (const auto& k : a.localKeys) keys.push_back({{"start", k.start}, {"end", k.end}, {"key", music::toString(k.key)}});
+    for (const auto& k : a.localKeys) {
+        if (keyed) keys.push_back({{"start", k.start}, {"end", k.end}, {"key", music::toString(k.key)}});
+    }
     j["local_keys"] = keys;
     auto segs = nlohmann::json::array();
     for (const auto& s : a.segments) {
         segs.push_back({{"start", s.start},
                         {"end", s.end},
                         {"chord", music::toHarte(s.chord)},
-                        {"key", music::toString(s.key)},
+                        {"key", keyJson(s.key)},
                         {"function", std::string(music::functionId(s.function))},
                         {"confidence", s.confidence}});
     }
@@ -130,9 +135,11 @@ int runAnalyze(const AnalyzeOptions& o) {
 
     if (o.lab) writeTextAtomically(*o.lab, music::toLab(analysis));
     if (o.json) writeTextAtomically(*o.json, toJson(analysis).dump(1) + "\n");
-    std::printf("%s: %s, %.1f BPM, %zu chord segments, %.1f s analysed in %.2f s (%.0fx real time)\n",
-                o.path.c_str(), music::toString(analysis.globalKey).c_str(), analysis.tempoBpm,
-                analysis.segments.size(), analysis.duration, wall, wall > 0.0 ? analysis.duration / wall : 0.0);
+    char tempo[32] = "no beat";
+    if (analysis.tempoBpm > 0.0) std::snprintf(tempo, sizeof tempo, "%.1f BPM", analysis.tempoBpm);
+    std::printf("%s: %s, %s, %zu chord segments, %.1f s analysed in %.2f s (%.0fx real time)\n", o.path.c_str(),
+                music::keyName(analysis).c_str(), tempo, analysis.segments.size(), analysis.duration, wall,
+                wall > 0.0 ? analysis.duration / wall : 0.0);
     if (!o.lab && !o.json) std::fputs(music::toLab(analysis).c_str(), stdout);
     return 0;
 }

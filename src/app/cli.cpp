@@ -66,7 +66,9 @@ or a Standard MIDI file.
 Options:
   --lab FILE       chord segments as 'start end label' lines (seconds)
   --json FILE      everything: key, tempo_bpm, tempo_curve, beats, local_keys,
-                   segments [{start, end, chord, key, function, confidence}]
+                   segments [{start, end, chord, key, function, confidence}];
+                   the keys are null where no chord was heard at all
+                   (silence, noise, drums alone), tempo_bpm 0 with no beat
   --online         decode chords causally (as for live music)
   --stream         audio through the streaming analyser, block by block, as
                    live input arrives (16 s windows, decided 0.5 s behind);

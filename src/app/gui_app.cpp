@@ -116,7 +116,7 @@ std::string GuiApp::installMusic(LoadedMusic music) {
         m.timeline.push_back(timelineEntry(seg, palette));
     }
     m.title = m_music->title;
-    m.key = m_live ? "(listening)" : music::toString(m_music->analysis.globalKey);
+    m.key = m_live ? "(listening)" : music::keyName(m_music->analysis);
     rememberRecent(m_state.scenario.recent, path);
     const std::string warning = m_music->warning.empty() ? "" : "; warning: " + m_music->warning;
     if (!m_soundDevice) return "playing " + path + " (silent, off-screen)" + warning;

@@ -100,7 +100,7 @@ canvas::PngText musicRunMetadata(const MusicRun& run, const LoadedMusic& music) 
     }
     text.emplace_back("swarmpaint:music", music.path);
     text.emplace_back("swarmpaint:music_path", music.fromMidi ? "midi" : "audio");
-    text.emplace_back("swarmpaint:key", music::toString(music.analysis.globalKey));
+    text.emplace_back("swarmpaint:key", music::keyName(music.analysis));
     text.emplace_back("swarmpaint:tempo_bpm", num(music.analysis.tempoBpm));
     text.emplace_back("swarmpaint:user_L_m", num(run.userL()));
     return text;

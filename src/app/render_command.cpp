@@ -187,7 +187,7 @@ int runRender(const RenderOptions& o) {
     if (trace) trace->commit();
     if (video) video->commit();
     std::printf("%s: %s, %.0f BPM, %zu chord changes\n", music.title.c_str(),
-                music::toString(music.analysis.globalKey).c_str(), music.analysis.tempoBpm,
+                music::keyName(music.analysis).c_str(), music.analysis.tempoBpm,
                 run.painter().events().size());
     std::printf("wrote %s (%dx%d px, %zu robots, %.1f s of music painted in %.2f s, %.0fx real time; %.2f s in all)\n",
                 std::filesystem::absolute(out).c_str(), spec.widthPx, spec.heightPx, scenario.robots.size(),
@@ -239,7 +239,7 @@ int runGallery(const GalleryOptions& o) {
     bar.finish();
     int columns = o.columns;
     if (columns <= 0) columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(tiles.size()))));
-    const std::string title = music.title + "  (" + music::toString(music.analysis.globalKey) + ", " +
+    const std::string title = music.title + "  (" + music::keyName(music.analysis) + ", " +
                               std::to_string(static_cast<int>(std::lround(music.analysis.tempoBpm))) + " BPM)";
     canvas::writePng(o.out, contactSheet(tiles, labels, columns, title),
                      {{"Software", "swarmpaint"}, {"Title", "gallery of " + music.title}, {"swarmpaint:music", music.path}});

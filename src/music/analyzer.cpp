@@ -548,4 +548,11 @@ std::string toLab(const Analysis& analysis) {
     return out;
 }
 
+bool hasKey(const Analysis& analysis) {
+    return std::any_of(analysis.segments.begin(), analysis.segments.end(),
+                       [](const AnalysedSegment& s) { return s.chord.quality != ChordQuality::None; });
+}
+
+std::string keyName(const Analysis& analysis) { return hasKey(analysis) ? toString(analysis.globalKey) : "no key"; }
+
 }  // namespace swarmpaint::music

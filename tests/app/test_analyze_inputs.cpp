@@ -72,9 +72,14 @@ TEST(CliAnalyzeInput, SilenceGivesNoChordAndExitsZero) {
     const auto [share, total] = shareOf(dir / "out.lab", "N");
     EXPECT_NEAR(total, 5.0, 0.1);
     EXPECT_DOUBLE_EQ(share, 1.0);
+    // No key, rather than a made-up C major; the summary says so.
     const auto j = nlohmann::json::parse(slurp(dir / "out.json"));
-    EXPECT_TRUE(j.contains("key"));
+    ASSERT_TRUE(j.contains("key"));
+    EXPECT_TRUE(j["key"].is_null()) << j["key"];
+    for (const auto& s : j["segments"]) EXPECT_TRUE(s["key"].is_null()) << s;
+    EXPECT_TRUE(j["local_keys"].empty());
     EXPECT_TRUE(j["tempo_bpm"].is_number());
+    EXPECT_NE(r.out.find("no key"), std::string::npos) << r.out;
 }
 
 TEST(CliAnalyzeInput, WhiteNoiseIsMostlyNoChord) {
@@ -97,6 +102,7 @@ TEST(CliAnalyzeInput, EightKilohertzMonoIsResampledAndRead) {
     ASSERT_EQ(r.code, 0) << r.err;
     // Tolerance: 70 % of the time C:maj (the edges and onsets may differ).
     EXPECT_GE(shareOf(dir / "out.lab", "C:maj").first, 0.7) << slurp(dir / "out.lab");
+    EXPECT_EQ(nlohmann::json::parse(slurp(dir / "out.json"))["key"], "C major");
 }
 
 TEST(CliAnalyzeInput, NinetySixKilohertzFourChannelsIsMixedAndRead) {

@@ -294,6 +294,17 @@ TEST(Analyzer, SilenceIsNoChord) {
     const std::vector<float> silence(static_cast<std::size_t>(3 * kAnalysisRate), 0.0f);
     const Analysis a = analyseAudio(silence);
     for (const auto& s : a.segments) EXPECT_TRUE(s.chord.isNoChord()) << toHarte(s.chord);
+    // Nothing pitched, so no key: not the default C major.
+    EXPECT_FALSE(hasKey(a));
+    EXPECT_EQ(keyName(a), "no key");
+    // Drums alone neither.
+    MidiFile drums = withRockBeat(cadenceMidi());
+    std::erase_if(drums.notes, [](const MidiNote& n) { return !isPercussion(n); });
+    EXPECT_EQ(keyName(analyseMidi(drums)), "no key");
+    // A piece with chords has its key.
+    const Analysis cadence = analyseMidi(cadenceMidi());
+    EXPECT_TRUE(hasKey(cadence));
+    EXPECT_EQ(keyName(cadence), "C major");
 }
 
 TEST(Analyzer, LabHasOneLinePerSegment) {

@@ -236,4 +236,11 @@ double onsetDensity(std::span<const float> envelope, double rate);
 // The segments as a .lab file (start end label, seconds, Harte labels).
 std::string toLab(const Analysis& analysis);
 
+// Whether the analysis heard a key: some segment holds a chord. Silence,
+// noise and drums alone have none, and their globalKey (and each segment's
+// key) is only the default, C major, which means nothing.
+bool hasKey(const Analysis& analysis);
+// toString(analysis.globalKey), or "no key" when !hasKey(analysis).
+std::string keyName(const Analysis& analysis);
+
 }  // namespace swarmpaint::music
