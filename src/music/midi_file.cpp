@@ -23,6 +23,9 @@ constexpr std::uint32_t kDefaultTempo = 500000;                // microseconds p
 constexpr std::uint32_t kMaxVlq = 0x0FFFFFFF;                 // largest 4-byte variable-length quantity
 constexpr std::uint32_t kMaxTempo = 0xFFFFFF;                 // microseconds per quarter, 3 bytes
 constexpr int kChannels = 16;
+// Longer than this is damage or a joke (one delta time can span 142 years at
+// the slowest tempo), and its features would not fit in memory.
+constexpr double kMaxPieceSeconds = 24.0 * 3600.0;
 constexpr int kPitches = 128;
 
 std::string hexByte(unsigned value) {
@@ -432,8 +435,17 @@ MidiFile Parser::parse() {
     for (const TickKeySignature& k : m_keySignatures) out.keySignatures.push_back({seconds(k.tick), k.sharps, k.minor});
 
     out.duration = 0.0;
-    for (long long end : m_trackEnds) out.duration = std::max(out.duration, seconds(end));
+    long long lastTick = 0;
+    for (long long end : m_trackEnds) {
+        lastTick = std::max(lastTick, end);
+        out.duration = std::max(out.duration, seconds(end));
+    }
     for (const MidiNote& n : out.notes) out.duration = std::max(out.duration, n.end);
+    if (out.duration > kMaxPieceSeconds) {
+        throw InputError(m_name, "", "the piece lasts " + fmt(out.duration / 3600.0) + " hours (events up to tick " +
+                   std::to_string(lastTick) + "); pieces longer than " +
+                   fmt(kMaxPieceSeconds / 3600.0) + " hours are not read");
+    }
     return out;
 }
 

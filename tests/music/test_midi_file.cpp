@@ -448,6 +448,18 @@ TEST(MidiBadInput, SmpteDivisionWithAnUnknownFrameRate) {
     EXPECT_TRUE(mentions(parseError(smf(1, 0, {t})), {"0 ticks per quarter"}));
 }
 
+// One delta time can reach 2^28 ticks; at one tick to the slowest quarter
+// (16.8 s) that is 142 years of silence, whose features would not fit in
+// memory. A piece lasting more than a day is refused by name; a day is read.
+TEST(MidiBadInput, PieceLongerThanADay) {
+    Track t;
+    t.tempo(0, 16777215).on(0, 0, 60).off(0x0FFFFFFF, 0, 60).end();
+    EXPECT_TRUE(mentions(parseError(smf(0, 1, {t})), {"test.mid", "hours", "longer than 24 hours"}));
+    Track day;
+    day.tempo(0, 1000000).on(0, 0, 60).off(24 * 3600, 0, 60).end();   // 1 s a tick
+    EXPECT_NEAR(parse(smf(0, 1, {day})).duration, 24.0 * 3600.0, kExact);
+}
+
 TEST(MidiBadInput, TruncatedTrack) {
     Bytes bytes = validFile();
     bytes.erase(bytes.end() - 5, bytes.end());   // cut inside the last track

@@ -5,7 +5,8 @@
 // Reading accepts format 0 and format 1 files, timed in ticks per quarter
 // note or in SMPTE frames (24, 25, 29.97 or 30 frames per second, ticks per
 // frame). Rejected with swarmpaint::InputError: format 2 (independent
-// sequences, no shared timeline), other SMPTE frame rates, and any structural damage: a file that is empty, not MIDI,
+// sequences, no shared timeline), other SMPTE frame rates, a piece lasting
+// more than 24 hours, and any structural damage: a file that is empty, not MIDI,
 // truncated, has a chunk or event length past the end of its data, a
 // variable-length quantity over 4 bytes, a data byte with no status before it,
 // an undefined status byte, or a malformed tempo, time or key signature event.
