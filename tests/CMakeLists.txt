@@ -26,7 +26,8 @@ function(swarmpaint_add_test name label)
         DISCOVERY_TIMEOUT 60)
 endfunction()
 
-swarmpaint_add_test(test_core unit SOURCES core/test_types.cpp core/test_quiet_stderr.cpp core/test_spsc_ring.cpp DEPS swarmpaint::core)
+swarmpaint_add_test(test_core unit SOURCES core/test_types.cpp core/test_quiet_stderr.cpp core/test_spsc_ring.cpp core/test_file.cpp
+    DEPS swarmpaint::core)
 swarmpaint_add_test(test_coverage unit
     SOURCES coverage/test_integrals.cpp coverage/test_voronoi.cpp coverage/test_controller.cpp
     DEPS swarmpaint::coverage)

@@ -3,6 +3,7 @@
 
 #include "swarmpaint/app/progress.hpp"
 #include "swarmpaint/core/error.hpp"
+#include "swarmpaint/core/file.hpp"
 #include "swarmpaint/music/analyzer.hpp"
 #include "swarmpaint/music/audio.hpp"
 #include "swarmpaint/music/audio_stream.hpp"
@@ -13,9 +14,9 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 namespace swarmpaint::app {
 namespace {
@@ -50,25 +51,22 @@ nlohmann::json toJson(const music::Analysis& a) {
     return j;
 }
 
-// Writes beside the target and renames: never a half-written file.
+// Writes beside the target and renames: never a half-written file (a
+// device or pipe is written in place, see outputPlace).
 void writeTextAtomically(const std::string& path, const std::string& text) {
-    const std::string temp = path + ".tmp-" + std::to_string(::getpid());
+    const OutputPlace place = outputPlace(path);
     {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+        std::ofstream out(place.temporary, std::ios::binary | std::ios::trunc);
         if (!out) throw InputError(path, "", "cannot write the file");
         out << text;
         out.flush();
         if (!out) {
-            std::error_code ec;
-            std::filesystem::remove(temp, ec);
+            discardOutput(place);
             throw InputError(path, "", "error while writing (disk full?)");
         }
     }
-    std::error_code ec;
-    std::filesystem::rename(temp, path, ec);
-    if (ec) {
-        std::filesystem::remove(temp, ec);
-        throw InputError(path, "", "cannot move the file into place: " + ec.message());
+    if (const int error = commitOutput(place)) {
+        throw InputError(path, "", std::string("cannot move the file into place: ") + std::strerror(error));
     }
 }
 
@@ -104,8 +102,10 @@ music::Analysis analyseStreaming(const AnalyzeOptions& o, const music::AnalysisO
 }  // namespace
 
 int runAnalyze(const AnalyzeOptions& o) {
-    if (o.lab) requireFolderOf(*o.lab);
-    if (o.json) requireFolderOf(*o.json);
+    std::vector<NamedPath> outputs;
+    if (o.lab) outputs.push_back({"--lab", *o.lab});
+    if (o.json) outputs.push_back({"--json", *o.json});
+    checkOutputs({{"the music", o.path}}, outputs);
     {
         std::error_code ec;
         if (std::filesystem::is_directory(o.path, ec)) throw InputError(o.path, "", "is a directory, not a file");

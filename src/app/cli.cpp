@@ -276,7 +276,7 @@ bool takeScenarioOption(ArgWalker& w, ScenarioOverrides& o) {
         o.setup = w.value();
     } else if (arg == "--seconds") {
         const double s = parseDouble(arg, w.value());
-        if (s <= 0.0) usageError("--seconds: must be > 0");
+        if (!(s > 0.0 && s <= 86400.0)) usageError("--seconds: must be > 0 and at most 86400 (a day)");
         o.seconds = s;
     } else if (arg == "--L") {
         const double L = parseDouble(arg, w.value());

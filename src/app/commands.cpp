@@ -2,6 +2,7 @@
 
 #include "swarmpaint/app/progress.hpp"
 #include "swarmpaint/core/error.hpp"
+#include "swarmpaint/core/file.hpp"
 #include "swarmpaint/sim/scenario.hpp"
 #include "swarmpaint/sim/simulation.hpp"
 #include "swarmpaint/sim/trace.hpp"
@@ -32,9 +33,11 @@ int runSimulate(const SimulateOptions& o) {
     applyOverrides(scenario, o.scenario, setup ? &*setup : nullptr);
     sim::validate(scenario);
 
-    const std::string out = o.out ? *o.out : scenario.name + ".png";
+    const std::string out = o.out ? *o.out : defaultPngName(scenario.name, "scenario");
     // Fail on an unwritable output before spending minutes painting.
-    requireFolderOf(out);
+    std::vector<NamedPath> outputs{{"--out", out}};
+    if (o.trace) outputs.push_back({"--trace", *o.trace});
+    checkOutputs({{"the scenario", o.scenarioPath}}, outputs);
 
     sim::Simulation simulation(scenario);
     std::unique_ptr<sim::TraceWriter> trace;
@@ -65,10 +68,52 @@ void warn(const std::string& text) {
     if (!text.empty()) std::fprintf(stderr, "swarmpaint: warning: %s\n", text.c_str());
 }
 
+std::string defaultPngName(const std::string& name, const std::string& fallback) {
+    // The name's last part only: a scenario named "../x" or "/etc/x" must not
+    // choose the folder.
+    std::string stem = std::filesystem::path(name).filename().string();
+    if (stem.empty() || stem == "." || stem == ".." || stem.front() == '.') stem = fallback;
+    return stem + ".png";
+}
+
 void requireFolderOf(const std::string& path) {
     const auto dir = std::filesystem::absolute(path).parent_path();
     std::error_code ec;
     if (!std::filesystem::is_directory(dir, ec)) throw InputError(path, "", "the folder " + dir.string() + " does not exist");
+}
+
+namespace {
+
+bool sameFile(const std::string& a, const std::string& b) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
+    const fs::path ca = fs::weakly_canonical(fs::absolute(a, ec), ec), cb = fs::weakly_canonical(fs::absolute(b, ec), ec);
+    return !ca.empty() && ca == cb;
+}
+
+}  // namespace
+
+void checkOutputs(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs) {
+    for (std::size_t i = 0; i < outputs.size(); ++i) {
+        const NamedPath& out = outputs[i];
+        if (out.path.empty()) throw InputError("", out.what, "is an empty file name");
+        requireFolderOf(out.path);
+        std::error_code ec;
+        if (std::filesystem::is_directory(out.path, ec)) throw InputError(out.path, "", "is a folder; " + out.what + " names a file");
+        const OutputPlace place = outputPlace(out.path);
+        if (place.direct) continue;   // /dev/null and pipes: nothing is replaced
+        for (const NamedPath& in : inputs) {
+            if (sameFile(place.target, in.path)) {
+                throw InputError(out.path, out.what, "is " + in.what + " as well; writing it would destroy it");
+            }
+        }
+        for (std::size_t j = 0; j < i; ++j) {
+            if (sameFile(place.target, outputPlace(outputs[j].path).target)) {
+                throw InputError(out.path, out.what, "is also " + outputs[j].what + "; give each output its own file");
+            }
+        }
+    }
 }
 
 int runListSetups() {

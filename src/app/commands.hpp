@@ -64,6 +64,25 @@ bool looksLikeMidi(const std::string& path);
 // into does not exist: checked before a long job, never after it.
 void requireFolderOf(const std::string& path);
 
+// "<name>.png" in the current folder, from the last part of `name` only
+// (`fallback` when that is empty or hidden): a file's or scenario's name
+// never chooses where the default output goes.
+std::string defaultPngName(const std::string& name, const std::string& fallback);
+
+// A file a command reads or writes, and what names it in messages ("--out",
+// "the music").
+struct NamedPath {
+    std::string what;
+    std::string path;
+};
+
+// Before a long job, every output: not an empty name, in a folder that
+// exists, not itself a folder, and not the same file as an input or another
+// output (a render whose --out is its own music would destroy it; --out and
+// --trace on one path would lose one). Devices and pipes (/dev/null) may be
+// named more than once. Throws InputError naming the output.
+void checkOutputs(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs);
+
 // "swarmpaint: warning: TEXT" on stderr, one line; nothing for an empty text.
 void warn(const std::string& text);
 

@@ -251,7 +251,10 @@ int runGui(const GuiOptions& o) {
 
 int runScreenshot(const ScreenshotOptions& o) {
     sim::Scenario scenario = loadGuiScenario(o.scenarioPath, o.setup);
-    requireFolderOf(o.out);
+    std::vector<NamedPath> inputs;
+    if (o.scenarioPath) inputs.push_back({"the scenario", *o.scenarioPath});
+    if (o.music) inputs.push_back({"the music", *o.music});
+    checkOutputs(inputs, {{"--out", o.out}});
     HeadlessUi ui(std::move(scenario), o.width, o.height, true);
     if (o.music) ui.openMusic(*o.music);
     ui.session().runUntil(o.seconds);

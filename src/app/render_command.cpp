@@ -5,6 +5,7 @@
 #include "swarmpaint/app/music_run.hpp"
 #include "swarmpaint/app/progress.hpp"
 #include "swarmpaint/core/error.hpp"
+#include "swarmpaint/core/file.hpp"
 #include "swarmpaint/mapping/palette.hpp"
 #include "swarmpaint/music/audio.hpp"
 #include "swarmpaint/sim/assets.hpp"
@@ -57,9 +58,19 @@ sim::Scenario musicScenario(const MusicPaintOptions& o, const LoadedMusic& m, co
     s.layout = o.randomLayout ? sim::Layout::Random : sim::Layout::Line;
     applyOverrides(s, o.scenario, &setup);
     if (o.paintRate) s.paintRate = *o.paintRate;
-    if (!o.scenario.seconds) s.duration = m.analysis.duration;
+    // The whole piece, or its first --seconds: not past its end.
+    s.duration = o.scenario.seconds ? std::min(*o.scenario.seconds, m.analysis.duration) : m.analysis.duration;
     sim::validate(s);
     return s;
+}
+
+// The files a music painting reads: the music, a setup file, a mapping file.
+std::vector<NamedPath> musicInputs(const MusicPaintOptions& o) {
+    std::vector<NamedPath> inputs{{"the music", o.musicPath}};
+    std::error_code ec;
+    if (o.scenario.setup && std::filesystem::exists(*o.scenario.setup, ec)) inputs.push_back({"the setup file", *o.scenario.setup});
+    if (o.mappingFile) inputs.push_back({"the mapping file", *o.mappingFile});
+    return inputs;
 }
 
 // The setup of a music painting (o.scenario.setup or kDefaultSetup).
@@ -91,7 +102,10 @@ void checkVideoName(const std::string& path) {
 class VideoOut {
 public:
     VideoOut(const std::string& path, double fps, int width, int height) : m_path(path) {
-        const auto p = std::filesystem::absolute(path);
+        const OutputPlace place = outputPlace(path);   // follows a symlink to the file it names
+        if (place.direct) throw InputError(path, "", "a video is written into a file, not into a device or pipe");
+        m_target = place.target;
+        const auto p = std::filesystem::absolute(m_target);
         m_temp = (p.parent_path() / ("." + p.stem().string() + ".tmp-" + std::to_string(::getpid()) +
                                      p.extension().string()))
                      .string();
@@ -119,14 +133,14 @@ public:
     }
     void commit() {
         m_writer.release();
-        std::filesystem::rename(m_temp, m_path, m_ec);
+        std::filesystem::rename(m_temp, m_target, m_ec);
         if (m_ec) throw InputError(m_path, "", "cannot move the finished video into place: " + m_ec.message());
         m_done = true;
     }
     int frames() const { return m_frames; }
 
 private:
-    std::string m_path, m_temp;
+    std::string m_path, m_target, m_temp;
     cv::VideoWriter m_writer;
     cv::Size m_size;
     cv::Mat m_bgr;
@@ -141,14 +155,12 @@ int runRender(const RenderOptions& o) {
     // Check everything cheap before the long analysis.
     const mapping::MappingSettings settings = paintSettings(o.paint);
     const sim::RobotSetup setup = paintSetup(o.paint);
-    const std::string out =
-        o.out ? *o.out : std::filesystem::path(o.paint.musicPath).stem().string() + ".png";
-    requireFolderOf(out);
-    if (o.trace) requireFolderOf(*o.trace);
-    if (o.video) {
-        requireFolderOf(*o.video);
-        checkVideoName(*o.video);
-    }
+    const std::string out = o.out ? *o.out : defaultPngName(std::filesystem::path(o.paint.musicPath).stem().string(), "painting");
+    std::vector<NamedPath> outputs{{"--out", out}};
+    if (o.trace) outputs.push_back({"--trace", *o.trace});
+    if (o.video) outputs.push_back({"--video", *o.video});
+    checkOutputs(musicInputs(o.paint), outputs);
+    if (o.video) checkVideoName(*o.video);
 
     const auto start = Clock::now();
     const LoadedMusic music = loadWithProgress(o.paint);
@@ -208,7 +220,7 @@ int runGallery(const GalleryOptions& o) {
     std::vector<sim::RobotSetup> setups;
     for (const int n : numbers) setups.push_back(sim::loadSetup(n));   // fail early on a bad number
     const mapping::MappingSettings settings = paintSettings(o.paint);
-    requireFolderOf(o.out);
+    checkOutputs(musicInputs(o.paint), {{"--out", o.out}});
 
     const LoadedMusic music = loadWithProgress(o.paint);
     MusicPaintOptions paint = o.paint;
@@ -248,7 +260,9 @@ int runGallery(const GalleryOptions& o) {
 }
 
 int runWheel(const WheelOptions& o) {
-    requireFolderOf(o.out);
+    std::vector<NamedPath> inputs;
+    if (o.mappingFile) inputs.push_back({"the mapping file", *o.mappingFile});
+    checkOutputs(inputs, {{"--out", o.out}});
     const auto key = music::parseKey(o.key);
     if (!key) throw InputError("", "--key", "expected a key such as 'C major' or 'F# minor', got '" + o.key + "'");
     const mapping::MappingSettings settings =
@@ -261,7 +275,7 @@ int runWheel(const WheelOptions& o) {
 }
 
 int runSynth(const SynthCommandOptions& o) {
-    requireFolderOf(o.out);
+    checkOutputs({{"the MIDI file", o.midiPath}}, {{"--out", o.out}});
     if (!looksLikeMidi(o.midiPath)) {
         std::error_code ec;
         if (!std::filesystem::exists(o.midiPath, ec)) throw InputError(o.midiPath, "", "no such file");

@@ -2,6 +2,7 @@
 
 #include "swarmpaint/core/assert.hpp"
 #include "swarmpaint/core/error.hpp"
+#include "swarmpaint/core/file.hpp"
 
 #include <png.h>
 
@@ -10,7 +11,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <csetjmp>
@@ -240,13 +240,11 @@ private:
 
 std::string errnoText(int error) { return std::strerror(error); }
 
-std::atomic<unsigned> tempCounter{0};
-
 // Closes and removes the temporary file, then reports the failure.
-[[noreturn]] void failWrite(FileCloser& closer, const std::string& temp, const std::string& path,
+[[noreturn]] void failWrite(FileCloser& closer, const OutputPlace& place, const std::string& path,
                             const std::string& why) {
     closer.close();
-    ::unlink(temp.c_str());
+    discardOutput(place);
     throw InputError(path, "", "cannot write PNG: " + why);
 }
 
@@ -307,37 +305,33 @@ void writePng(const std::string& path, const Image8& image, const PngText& text)
         rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.pixel(0, y));
     }
 
-    const std::string temp = path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(tempCounter++);
-    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    const OutputPlace place = outputPlace(path);
+    const int fd = ::open(place.temporary.c_str(), place.direct ? O_WRONLY | O_CLOEXEC : O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0) throw InputError(path, "", "cannot write PNG: " + errnoText(errno));
     std::FILE* file = ::fdopen(fd, "wb");
     if (file == nullptr) {
         const int error = errno;
         ::close(fd);
-        ::unlink(temp.c_str());
+        discardOutput(place);
         throw InputError(path, "", "cannot write PNG: " + errnoText(error));
     }
     FileCloser closer(file);
 
     PngErrorState errorState;
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &errorState, onPngError, onPngWarning);
-    if (png == nullptr) failWrite(closer, temp, path, "out of memory");
+    if (png == nullptr) failWrite(closer, place, path, "out of memory");
     png_infop info = png_create_info_struct(png);
     if (info == nullptr) {
         png_destroy_write_struct(&png, nullptr);
-        failWrite(closer, temp, path, "out of memory");
+        failWrite(closer, place, path, "out of memory");
     }
     const bool ok = writeCore(png, info, file, image, texts.data(), static_cast<int>(texts.size()), rows.data());
     png_destroy_write_struct(&png, &info);
-    if (!ok) failWrite(closer, temp, path, errorState.message);
-    if (std::fflush(file) != 0) failWrite(closer, temp, path, errnoText(errno));
-    if (::fsync(::fileno(file)) != 0 && errno != EINVAL && errno != EROFS) failWrite(closer, temp, path, errnoText(errno));
-    if (!closer.close()) failWrite(closer, temp, path, errnoText(errno));
-    if (std::rename(temp.c_str(), path.c_str()) != 0) {
-        const int error = errno;
-        ::unlink(temp.c_str());
-        throw InputError(path, "", "cannot write PNG: " + errnoText(error));
-    }
+    if (!ok) failWrite(closer, place, path, errorState.message);
+    if (std::fflush(file) != 0) failWrite(closer, place, path, errnoText(errno));
+    if (::fsync(::fileno(file)) != 0 && errno != EINVAL && errno != EROFS) failWrite(closer, place, path, errnoText(errno));
+    if (!closer.close()) failWrite(closer, place, path, errnoText(errno));
+    if (const int error = commitOutput(place)) throw InputError(path, "", "cannot write PNG: " + errnoText(error));
 }
 
 Image8 readPng(const std::string& path, PngText* text) {

@@ -1,6 +1,7 @@
 #include "swarmpaint/music/audio.hpp"
 
 #include "swarmpaint/core/error.hpp"
+#include "swarmpaint/core/file.hpp"
 #include "swarmpaint/core/quiet_stderr.hpp"
 #include "swarmpaint/music/audio_stream.hpp"
 
@@ -9,7 +10,6 @@
 #include <aubio/aubio.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -32,6 +32,7 @@ static_assert(sizeof(smpl_t) == sizeof(float), "aubio must be built with single-
 
 constexpr uint_t kSourceHop = 2048;             // frames per aubio_source read
 constexpr double kMaxBuiltinRate = 1.0e6;       // Hz, highest file rate the built-in resampler takes
+constexpr unsigned kMinFileRate = 1000;           // Hz: below this a file holds no music (8 kHz telephone audio is fine)
 
 std::string errnoText(int error) { return std::strerror(error); }
 
@@ -455,15 +456,14 @@ void putTag(std::vector<std::uint8_t>& out, const char* tag) {
 
 class TempFile {
 public:
-    explicit TempFile(const std::string& path) : m_path(path) {
-        static std::atomic<unsigned> counter{0};
-        m_temp = path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-        m_fd = ::open(m_temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    explicit TempFile(const std::string& path) : m_path(path), m_place(outputPlace(path)) {
+        m_fd = ::open(m_place.temporary.c_str(),
+                      m_place.direct ? O_WRONLY | O_CLOEXEC : O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
         if (m_fd < 0) throw InputError(m_path, "", "cannot write WAV file: " + errnoText(errno));
     }
     ~TempFile() {
         if (m_fd >= 0) ::close(m_fd);
-        if (!m_committed) ::unlink(m_temp.c_str());
+        if (!m_committed) discardOutput(m_place);
     }
     TempFile(const TempFile&) = delete;
     TempFile& operator=(const TempFile&) = delete;
@@ -484,15 +484,15 @@ public:
         const int fd = m_fd;
         m_fd = -1;
         if (::close(fd) != 0) fail(errno);
-        if (std::rename(m_temp.c_str(), m_path.c_str()) != 0) fail(errno);
-        m_committed = true;
+        m_committed = true;   // commitOutput removes the temporary if the rename fails
+        if (const int error = commitOutput(m_place)) fail(error);
     }
 
 private:
     [[noreturn]] void fail(int error) const { throw InputError(m_path, "", "cannot write WAV file: " + errnoText(error)); }
 
     std::string m_path;
-    std::string m_temp;
+    OutputPlace m_place;
     int m_fd = -1;
     bool m_committed = false;
 };
@@ -518,6 +518,7 @@ struct AudioFileReader::Impl {
     std::size_t expected = 0;
 
     void pullBlock();
+    std::size_t nonFinite = 0;   // NaN or infinite samples read as 0 (over all channels)
 };
 
 void AudioFileReader::Impl::pullBlock() {
@@ -528,7 +529,16 @@ void AudioFileReader::Impl::pullBlock() {
     const float scale = 1.0f / static_cast<float>(channels);
     for (uint_t i = 0; i < got; ++i) {
         float sum = 0.0f;
-        for (std::size_t c = 0; c < channels; ++c) sum += block->data[c][i];
+        for (std::size_t c = 0; c < channels; ++c) {
+            const float v = block->data[c][i];
+            // A float file can hold NaN or infinity, which would poison every
+            // spectrum it touches: such a sample is silence (counted, reported).
+            if (std::isfinite(v)) {
+                sum += v;
+            } else {
+                ++nonFinite;
+            }
+        }
         mono[i] = channels == 1 ? sum : sum * scale;
     }
     monoPos = 0;
@@ -557,6 +567,10 @@ AudioFileReader::AudioFileReader(const std::string& path, ResampleMethod method)
     const uint_t fileRate = native.rate();
     const uint_t channels = native.channels();
     if (fileRate == 0) throw InputError(path, "", "audio file has a sample rate of 0 Hz");
+    if (fileRate < kMinFileRate) {
+        throw InputError(path, "", "audio file has a sample rate of " + std::to_string(fileRate) + " Hz, below the " +
+                                       std::to_string(kMinFileRate) + " Hz that can carry music");
+    }
     if (channels == 0) throw InputError(path, "", "audio file has no channels");
     if (channels > 65535) throw InputError(path, "", "audio file has " + std::to_string(channels) + " channels, more than 65535");
     d.info.fileRate = fileRate;
@@ -606,13 +620,20 @@ bool AudioFileReader::aubioResamples() const { return m_impl->aubioResamples; }
 std::string AudioFileReader::truncationNote() const {
     const Impl& d = *m_impl;
     if (!d.reachedEnd) return {};
+    std::string note;
     const double got = static_cast<double>(d.framesOut) / kAnalysisRate;   // s
     const double announced = d.announcedSeconds;                           // s
-    if (!(announced - got > std::max(1.0, 0.05 * announced))) return {};
-    char text[160];
-    std::snprintf(text, sizeof text, ": ends after %.1f s of the %.1f s its header announces (cut short?); using the %.1f s there",
-                  got, announced, got);
-    return d.info.path + text;
+    if (announced - got > std::max(1.0, 0.05 * announced)) {
+        char text[160];
+        std::snprintf(text, sizeof text, ": ends after %.1f s of the %.1f s its header announces (cut short?); using the %.1f s there",
+                      got, announced, got);
+        note = d.info.path + text;
+    }
+    if (d.nonFinite > 0) {
+        note += note.empty() ? d.info.path + ": " : "; ";
+        note += std::to_string(d.nonFinite) + " samples are not numbers (NaN or infinite); read as silence";
+    }
+    return note;
 }
 
 std::size_t AudioFileReader::read(std::span<float> out) {

@@ -1,10 +1,10 @@
 #include "swarmpaint/music/midi_file.hpp"
 
 #include "swarmpaint/core/error.hpp"
+#include "swarmpaint/core/file.hpp"
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -693,13 +693,12 @@ std::vector<std::uint8_t> writeMidi(const MidiFile& file) { return Encoder(file,
 
 void writeMidiFile(const std::string& path, const MidiFile& file) {
     const std::vector<std::uint8_t> bytes = Encoder(file, path).encode();
-    static std::atomic<unsigned> tempCounter{0};
-    const std::string temp = path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(tempCounter++);
-    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    const OutputPlace place = outputPlace(path);
+    const int fd = ::open(place.temporary.c_str(), place.direct ? O_WRONLY | O_CLOEXEC : O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0) throw InputError(path, "", "cannot write MIDI file: " + errnoText(errno));
     const auto failWrite = [&](int error) {
         ::close(fd);
-        ::unlink(temp.c_str());
+        discardOutput(place);
         throw InputError(path, "", "cannot write MIDI file: " + errnoText(error));
     };
     std::size_t done = 0;
@@ -714,14 +713,10 @@ void writeMidiFile(const std::string& path, const MidiFile& file) {
     if (::fsync(fd) != 0 && errno != EINVAL && errno != EROFS) failWrite(errno);
     if (::close(fd) != 0) {
         const int error = errno;
-        ::unlink(temp.c_str());
+        discardOutput(place);
         throw InputError(path, "", "cannot write MIDI file: " + errnoText(error));
     }
-    if (std::rename(temp.c_str(), path.c_str()) != 0) {
-        const int error = errno;
-        ::unlink(temp.c_str());
-        throw InputError(path, "", "cannot write MIDI file: " + errnoText(error));
-    }
+    if (const int error = commitOutput(place)) throw InputError(path, "", "cannot write MIDI file: " + errnoText(error));
 }
 
 }  // namespace swarmpaint::music

@@ -15,6 +15,7 @@ namespace swarmpaint::sim {
 namespace {
 
 constexpr double kMaxDt = 0.1;          // seconds; coarser steps make the trails polygonal
+constexpr double kMaxDuration = 86400.0; // seconds: a day of painting (a kiosk paints piece after piece)
 constexpr int kMinPixels = 16;
 constexpr int kMaxPixels = 8192;
 
@@ -221,7 +222,9 @@ Scenario parseScenario(const std::string& jsonText, const std::string& displayNa
     s.dt = r.number("dt", s.dt);
     if (s.dt <= 0.0 || s.dt > kMaxDt) r.fail("dt", "must be > 0 and <= " + fmt(kMaxDt) + " seconds, got " + fmt(s.dt));
     s.duration = r.number("duration_s", s.duration);
-    if (s.duration <= 0.0) r.fail("duration_s", "must be > 0 seconds, got " + fmt(s.duration));
+    if (!(s.duration > 0.0 && s.duration <= kMaxDuration)) {
+        r.fail("duration_s", "must be > 0 and <= " + fmt(kMaxDuration) + " seconds (a day), got " + fmt(s.duration));
+    }
     s.gain = r.number("gain", s.gain);
     if (s.gain <= 0.0) r.fail("gain", "must be > 0, got " + fmt(s.gain));
     s.limits.maxSpeed = r.number("max_speed", s.limits.maxSpeed);
@@ -241,6 +244,9 @@ Scenario parseScenario(const std::string& jsonText, const std::string& displayNa
 
 void validate(const Scenario& s) {
     if (s.robots.empty()) throw InputError("", "robots", "at least one robot is needed (N = 0)");
+    if (!(s.duration > 0.0 && s.duration <= kMaxDuration)) {
+        throw InputError("", "duration_s", "must be > 0 and <= " + fmt(kMaxDuration) + " seconds (a day), got " + fmt(s.duration));
+    }
     const double minSide = std::min(s.canvas.width(), s.canvas.height());
     if (!(minSide > 4.0 * s.robotRadius)) {
         throw InputError("", "robot_radius", "the canvas must be more than four robot radii wide (" +

@@ -1,11 +1,10 @@
 #include "swarmpaint/sim/trace.hpp"
 
 #include "swarmpaint/core/error.hpp"
+#include "swarmpaint/core/file.hpp"
 
 #include <cerrno>
 #include <cstring>
-#include <filesystem>
-#include <unistd.h>
 
 namespace swarmpaint::sim {
 namespace {
@@ -19,8 +18,8 @@ void appendNumber(std::string& line, double x) {
 }  // namespace
 
 TraceWriter::TraceWriter(std::string path) : m_path(std::move(path)) {
-    m_tempPath = m_path + ".tmp-" + std::to_string(::getpid());
-    m_file = std::fopen(m_tempPath.c_str(), "wb");
+    m_place = outputPlace(m_path);
+    m_file = std::fopen(m_place.temporary.c_str(), "wb");
     if (!m_file) throw InputError(m_path, "", std::string("cannot write the trace: ") + std::strerror(errno));
     static const char header[] =
         "t,robot,x,y,theta,v,omega,alpha_c,alpha_m,alpha_y,mass_c,mass_m,mass_y,cx_c,cy_c,cx_m,cy_m,cx_y,cy_y\n";
@@ -30,8 +29,7 @@ TraceWriter::TraceWriter(std::string path) : m_path(std::move(path)) {
 TraceWriter::~TraceWriter() {
     if (m_file) {
         std::fclose(m_file);
-        std::error_code ec;
-        std::filesystem::remove(m_tempPath, ec);
+        discardOutput(m_place);
     }
 }
 
@@ -75,15 +73,12 @@ void TraceWriter::commit() {
     const bool ok = std::ferror(m_file) == 0;
     const bool closed = std::fclose(m_file) == 0;
     m_file = nullptr;
-    std::error_code ec;
     if (!ok || !closed) {
-        std::filesystem::remove(m_tempPath, ec);
+        discardOutput(m_place);
         throw InputError(m_path, "", "error while writing the trace (disk full?)");
     }
-    std::filesystem::rename(m_tempPath, m_path, ec);
-    if (ec) {
-        std::filesystem::remove(m_tempPath, ec);
-        throw InputError(m_path, "", "cannot move the trace into place: " + ec.message());
+    if (const int error = commitOutput(m_place)) {
+        throw InputError(m_path, "", std::string("cannot move the trace into place: ") + std::strerror(error));
     }
 }
 

@@ -15,7 +15,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <sstream>
@@ -116,6 +118,68 @@ TEST(CliAnalyzeInput, NinetySixKilohertzFourChannelsIsMixedAndRead) {
     const Result r = analyze("hi.wav", dir);
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_GE(shareOf(dir / "out.lab", "C:maj").first, 0.7) << slurp(dir / "out.lab");
+}
+
+// A 32-bit float WAV (format 3) of mono samples, written byte by byte: the
+// program's own writer makes only 16-bit files.
+void writeFloatWav(const fs::path& path, const std::vector<float>& samples, std::uint32_t rate) {
+    std::string out;
+    auto u32 = [&](std::uint32_t v) { for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xFF)); };
+    auto u16 = [&](std::uint16_t v) { for (int i = 0; i < 2; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xFF)); };
+    const auto bytes = static_cast<std::uint32_t>(samples.size() * 4);
+    out += "RIFF";
+    u32(36 + bytes);
+    out += "WAVEfmt ";
+    u32(16);
+    u16(3);   // IEEE float
+    u16(1);
+    u32(rate);
+    u32(rate * 4);
+    u16(4);
+    u16(32);
+    out += "data";
+    u32(bytes);
+    for (float v : samples) {
+        std::uint32_t b = 0;
+        std::memcpy(&b, &v, 4);
+        u32(b);
+    }
+    std::ofstream(path, std::ios::binary) << out;
+}
+
+// A float file with NaN and infinite samples in it (a broken export): they are
+// silence, the rest is read, and a warning says how many there were.
+TEST(CliAnalyzeInput, NanAndInfiniteSamplesAreSilenceWithAWarning) {
+    const auto dir = freshDir();
+    std::vector<float> samples = cMajor(44100.0, 4.0);
+    for (std::size_t i = 44100; i < 44100 + 300; ++i) samples[i] = std::numeric_limits<float>::quiet_NaN();
+    for (std::size_t i = 88200; i < 88200 + 200; ++i) samples[i] = (i % 2 ? 1.0f : -1.0f) * std::numeric_limits<float>::infinity();
+    writeFloatWav(dir / "nan.wav", samples, 44100);
+    const Result r = analyze("nan.wav", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("warning: nan.wav: 500 samples are not numbers"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    // Tolerance: 70 % of the time C:maj, as for the clean signals above.
+    EXPECT_GE(shareOf(dir / "out.lab", "C:maj").first, 0.7) << slurp(dir / "out.lab");
+    EXPECT_EQ(slurp(dir / "out.json").find("nan"), std::string::npos);   // no NaN leaks into the numbers
+
+    // A file that is all NaN is silence: no chord, no key, still exit 0.
+    writeFloatWav(dir / "allnan.wav", std::vector<float>(44100 * 2, std::numeric_limits<float>::quiet_NaN()), 44100);
+    const Result all = analyze("allnan.wav", dir);
+    ASSERT_EQ(all.code, 0) << all.err;
+    EXPECT_EQ(nlohmann::json::parse(slurp(dir / "out.json"))["key"], nullptr);
+}
+
+// A sample rate no music fits in (a header with a broken rate field) is
+// refused by name, instead of resampling 400 Hz "audio" up to 44.1 kHz.
+TEST(CliAnalyzeInput, ASampleRateBelowAKilohertzIsRefused) {
+    const auto dir = freshDir();
+    writeFloatWav(dir / "low.wav", std::vector<float>(4000, 0.1f), 400);
+    const Result r = analyze("low.wav", dir);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("low.wav: audio file has a sample rate of 400 Hz"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out.json"));
 }
 
 struct BadFile {

@@ -305,6 +305,63 @@ TEST(CliRender, BadInputIsOneLineAndExitTwoWithNothingWritten) {
     }
 }
 
+// An output never destroys an input or another output, and a device or a
+// pipe named as an output is written into, never replaced (as root, renaming
+// a PNG over /dev/null would break it for the whole machine).
+TEST(CliRender, OutputsNeverReplaceInputsOtherOutputsOrDevices) {
+    const auto dir = swarmpaint::testing::scratchDir("cli-outputs");
+    writeProgression(dir / "prog.mid", 3.0);
+    const std::string music = slurp(dir / "prog.mid");
+    fs::create_directories(dir / "folder");
+    fs::create_symlink("prog.mid", dir / "alias.mid");
+    struct Case {
+        std::string args;
+        const char* says;
+    };
+    const Case cases[] = {
+        {"render prog.mid --out prog.mid", "is the music as well"},
+        {"render prog.mid --out alias.mid", "is the music as well"},   // through a link
+        {"render prog.mid --out x.png --trace x.png", "give each output its own file"},
+        {"render prog.mid --out x.png --video ./x.png", "give each output its own file"},
+        {"render prog.mid --out folder", "is a folder"},
+        {"render prog.mid --out ''", "empty file name"},
+        {"synth prog.mid --out prog.mid", "is the MIDI file as well"},
+        {"analyze prog.mid --lab x.txt --json x.txt", "give each output its own file"},
+        {"gallery prog.mid --setups 1-2 --out prog.mid", "is the music as well"},
+        {"simulate '" + scenario() + "' --seconds 1 --out x.png --trace x.png", "give each output its own file"},
+    };
+    for (const Case& c : cases) {
+        const Result r = run(c.args + " --quiet", dir);
+        EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
+        EXPECT_NE(r.err.find(c.says), std::string::npos) << c.args << "\n" << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << "\n" << r.err;
+        EXPECT_EQ(slurp(dir / "prog.mid"), music) << c.args;
+        EXPECT_TRUE(fs::is_symlink(dir / "alias.mid")) << c.args;
+        EXPECT_FALSE(fs::exists(dir / "x.png")) << c.args;
+        EXPECT_FALSE(fs::exists(dir / "x.txt")) << c.args;
+    }
+
+    // A link as the output: the file it names gets the painting, the link stays.
+    fs::create_directories(dir / "real");
+    fs::create_symlink("real/p.png", dir / "link.png");
+    Result r = run("render prog.mid --seconds 1 --out link.png --quiet", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::is_symlink(dir / "link.png"));
+    EXPECT_GT(swarmpaint::canvas::readPng((dir / "real" / "p.png").string()).width, 0);
+
+    // /dev/null takes a painting, a trace and a WAV and stays a device.
+    r = run("render prog.mid --seconds 1 --out /dev/null --trace /dev/null --quiet", dir);
+    EXPECT_EQ(r.code, 0) << r.err;
+    r = run("synth prog.mid --out /dev/null --quiet", dir);
+    EXPECT_EQ(r.code, 0) << r.err;
+    r = run("analyze prog.mid --lab /dev/null --json /dev/null --quiet", dir);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::is_character_file("/dev/null"));
+    for (const auto& entry : fs::directory_iterator(dir)) {   // no temporaries left behind
+        EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
+    }
+}
+
 TEST(CliRender, AnalyzeStreamsAudioBlockByBlock) {
     const auto dir = swarmpaint::testing::scratchDir("cli-stream");
     writeProgression(dir / "prog.mid", 12.0);

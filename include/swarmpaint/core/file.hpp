@@ -1,5 +1,6 @@
 #pragma once
-// Reading a user's file whole, with the one-line errors the command line prints.
+// Reading a user's file whole, with the one-line errors the command line
+// prints; and where an output file is written.
 
 #include <string>
 
@@ -8,5 +9,28 @@ namespace swarmpaint {
 // The whole file as bytes; throws InputError naming the path when it is a
 // folder, cannot be opened or cannot be read.
 std::string readTextFile(const std::string& path);
+
+// Where the data of an output named `path` goes. Writers replace a regular
+// file atomically: they write `temporary`, a fresh name beside it, and
+// rename it over `target` once complete, so a failed run leaves the old file
+// (or none). A symlink is followed: its target is replaced, the link stays.
+// A device, FIFO or socket already there (/dev/null, /dev/stdout, a named
+// pipe) cannot be replaced, and renaming over it would break it for every
+// other program (as root, /dev/null would become a PNG): it is written in
+// place (`direct`, temporary == target, nothing to rename or remove).
+struct OutputPlace {
+    std::string target;      // the file the data ends up in
+    std::string temporary;   // where the writer writes
+    bool direct = false;
+};
+OutputPlace outputPlace(const std::string& path);
+
+// After the temporary is complete and closed: renames it over the target
+// (nothing when direct). Returns 0 or the errno of the failed rename, after
+// removing the temporary.
+int commitOutput(const OutputPlace& place);
+
+// Removes an unfinished temporary (nothing when direct).
+void discardOutput(const OutputPlace& place);
 
 }  // namespace swarmpaint

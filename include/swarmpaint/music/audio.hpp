@@ -65,7 +65,7 @@ public:
     // Opens the file and decodes its first block. Throws InputError with a
     // one-line message naming the path when the file does not exist or cannot
     // be read, is empty, is not audio aubio can decode, reports zero channels
-    // or a zero sample rate, or holds no samples. A truncated file (data
+    // or a sample rate under 1000 Hz, or holds no samples. A truncated file (data
     // shorter than its header says) reads as far as its data goes, and
     // truncationNote() says so at the end.
     explicit AudioFileReader(const std::string& path, ResampleMethod method = ResampleMethod::Builtin);
@@ -96,8 +96,9 @@ public:
     // Once read() has returned 0: a one-line note naming the path when the
     // file gave clearly fewer samples than its header announced (over 1 s and
     // 5 % short, which a compressed format's duration estimate is not: a
-    // file cut short, e.g. by an interrupted copy); "" otherwise, also
-    // before the end.
+    // file cut short, e.g. by an interrupted copy), and when it held NaN or
+    // infinite samples (a float file; they are read as 0); "" otherwise,
+    // also before the end.
     std::string truncationNote() const;
 
 private:

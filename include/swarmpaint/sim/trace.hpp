@@ -10,6 +10,7 @@
 // The file is written to a temporary name and renamed by commit(): a run that
 // fails leaves no half-written trace behind.
 
+#include "swarmpaint/core/file.hpp"
 #include "swarmpaint/sim/simulation.hpp"
 
 #include <cstdio>
@@ -32,7 +33,7 @@ public:
 
 private:
     std::string m_path;
-    std::string m_tempPath;
+    OutputPlace m_place;   // where the trace is written (see core/file.hpp)
     std::FILE* m_file = nullptr;
     std::string m_line;
 };
