@@ -105,12 +105,8 @@ int runAnalyze(const AnalyzeOptions& o) {
     std::vector<NamedPath> outputs;
     if (o.lab) outputs.push_back({"--lab", *o.lab});
     if (o.json) outputs.push_back({"--json", *o.json});
+    requireInputFile(o.path);
     checkOutputs({{"the music", o.path}}, outputs);
-    {
-        std::error_code ec;
-        if (std::filesystem::is_directory(o.path, ec)) throw InputError(o.path, "", "is a directory, not a file");
-        if (!std::filesystem::exists(o.path, ec)) throw InputError(o.path, "", "no such file");
-    }
     music::AnalysisOptions options;
     options.online = o.online;
     if (o.lagSeconds) options.lagSeconds = *o.lagSeconds;
@@ -135,10 +131,8 @@ int runAnalyze(const AnalyzeOptions& o) {
 
     if (o.lab) writeTextAtomically(*o.lab, music::toLab(analysis));
     if (o.json) writeTextAtomically(*o.json, toJson(analysis).dump(1) + "\n");
-    char tempo[32] = "no beat";
-    if (analysis.tempoBpm > 0.0) std::snprintf(tempo, sizeof tempo, "%.1f BPM", analysis.tempoBpm);
     std::printf("%s: %s, %s, %zu chord segments, %.1f s analysed in %.2f s (%.0fx real time)\n", o.path.c_str(),
-                music::keyName(analysis).c_str(), tempo, analysis.segments.size(), analysis.duration, wall,
+                music::keyName(analysis).c_str(), music::tempoName(analysis).c_str(), analysis.segments.size(), analysis.duration, wall,
                 wall > 0.0 ? analysis.duration / wall : 0.0);
     if (!o.lab && !o.json) std::fputs(music::toLab(analysis).c_str(), stdout);
     return 0;

@@ -6,6 +6,7 @@
 #include "swarmpaint/core/version.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -228,6 +229,13 @@ public:
     std::string value() {
         if (m_hasValue) return m_value;
         if (m_i >= m_args.size()) usageError(m_arg + ": needs a value (see 'swarmpaint help " + m_command + "')");
+        // "--out --quiet": the next word is an option, not a file named
+        // "--quiet" (a value of that form is still given as --out=--quiet).
+        const std::string& next = m_args[m_i];
+        if (next.size() > 2 && next.rfind("--", 0) == 0 && std::isalpha(static_cast<unsigned char>(next[2]))) {
+            usageError(m_arg + ": needs a value, but the next argument is the option " + next +
+                       " (write " + m_arg + "=VALUE for a value that starts with --)");
+        }
         return m_args[m_i++];
     }
     // The one positional argument of the command, named `what` in messages.

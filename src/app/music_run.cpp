@@ -3,6 +3,7 @@
 #include "commands.hpp"
 
 #include "swarmpaint/core/error.hpp"
+#include "swarmpaint/core/file.hpp"
 #include "swarmpaint/music/audio.hpp"
 #include "swarmpaint/music/midi_file.hpp"
 #include "swarmpaint/music/synth.hpp"
@@ -25,9 +26,7 @@ bool isScenarioFile(const std::string& path) { return path.ends_with(".json"); }
 
 LoadedMusic loadMusic(const std::string& path, const MusicLoadOptions& options,
                       const std::function<void(double, const char*)>& progress) {
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "no such file");
-    if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a folder, not a music file");
+    requireInputFile(path);
     LoadedMusic m;
     m.path = path;
     m.title = std::filesystem::path(path).filename().string();

@@ -198,8 +198,8 @@ int runRender(const RenderOptions& o) {
     canvas::writePng(out, run.simulation().canvas().toImage(), musicRunMetadata(run, music));
     if (trace) trace->commit();
     if (video) video->commit();
-    std::printf("%s: %s, %.0f BPM, %zu chord changes\n", music.title.c_str(),
-                music::keyName(music.analysis).c_str(), music.analysis.tempoBpm,
+    std::printf("%s: %s, %s, %zu chord changes\n", music.title.c_str(),
+                music::keyName(music.analysis).c_str(), music::tempoName(music.analysis).c_str(),
                 run.painter().events().size());
     std::printf("wrote %s (%dx%d px, %zu robots, %.1f s of music painted in %.2f s, %.0fx real time; %.2f s in all)\n",
                 std::filesystem::absolute(out).c_str(), spec.widthPx, spec.heightPx, scenario.robots.size(),
@@ -252,7 +252,7 @@ int runGallery(const GalleryOptions& o) {
     int columns = o.columns;
     if (columns <= 0) columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(tiles.size()))));
     const std::string title = music.title + "  (" + music::keyName(music.analysis) + ", " +
-                              std::to_string(static_cast<int>(std::lround(music.analysis.tempoBpm))) + " BPM)";
+                              music::tempoName(music.analysis) + ")";
     canvas::writePng(o.out, contactSheet(tiles, labels, columns, title),
                      {{"Software", "swarmpaint"}, {"Title", "gallery of " + music.title}, {"swarmpaint:music", music.path}});
     std::printf("wrote %s (%zu setups)\n", std::filesystem::absolute(o.out).c_str(), tiles.size());
@@ -275,10 +275,9 @@ int runWheel(const WheelOptions& o) {
 }
 
 int runSynth(const SynthCommandOptions& o) {
+    requireInputFile(o.midiPath);
     checkOutputs({{"the MIDI file", o.midiPath}}, {{"--out", o.out}});
     if (!looksLikeMidi(o.midiPath)) {
-        std::error_code ec;
-        if (!std::filesystem::exists(o.midiPath, ec)) throw InputError(o.midiPath, "", "no such file");
         throw InputError(o.midiPath, "", "not a MIDI file (no MThd header)");
     }
     ProgressBar bar("synthesising", 1.0, !o.quiet);

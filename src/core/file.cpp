@@ -12,9 +12,19 @@
 
 namespace swarmpaint {
 
-std::string readTextFile(const std::string& path) {
+void requireInputFile(const std::string& path) {
+    namespace fs = std::filesystem;
     std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a directory, not a file");
+    const fs::file_status status = fs::status(path, ec);
+    if (!fs::exists(status)) throw InputError(path, "", "no such file");
+    if (fs::is_directory(status)) throw InputError(path, "", "is a directory, not a file");
+    if (!fs::is_regular_file(status)) {
+        throw InputError(path, "", "is a pipe or device, not a file; save the data to a file and give its name");
+    }
+}
+
+std::string readTextFile(const std::string& path) {
+    requireInputFile(path);
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, "", "cannot open file for reading");
     std::ostringstream ss;

@@ -555,4 +555,11 @@ bool hasKey(const Analysis& analysis) {
 
 std::string keyName(const Analysis& analysis) { return hasKey(analysis) ? toString(analysis.globalKey) : "no key"; }
 
+std::string tempoName(const Analysis& analysis) {
+    if (!(analysis.tempoBpm > 0.0)) return "no beat";
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f BPM", analysis.tempoBpm);
+    return text;
+}
+
 }  // namespace swarmpaint::music

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <cmath>
@@ -275,6 +276,10 @@ TEST(CliRender, BadInputIsOneLineAndExitTwoWithNothingWritten) {
     writeProgression(dir / "prog.mid", 3.0);
     { std::ofstream(dir / "notes.txt") << "not music at all\n"; }
     { std::ofstream(dir / "bad-mapping.json") << "{\"sigma\": -2}\n"; }
+    // A named pipe as the music would block the first open (and could be read
+    // only once): refused before anything opens it.
+    fs::remove(dir / "pipe.mid");
+    ASSERT_EQ(::mkfifo((dir / "pipe.mid").c_str(), 0600), 0);
     struct Case {
         const char* args;
         const char* says;
@@ -294,6 +299,11 @@ TEST(CliRender, BadInputIsOneLineAndExitTwoWithNothingWritten) {
         {"synth notes.txt --out x.wav", "not a MIDI file"},
         {"synth prog.mid", "--out"},
         {"render prog.mid --frobnicate", "unknown option"},
+        {"render prog.mid --out --seed 3", "--out: needs a value, but the next argument is the option --seed"},
+        {"render pipe.mid --out x.png", "pipe.mid: is a pipe or device"},
+        {"analyze pipe.mid --lab x.png", "pipe.mid: is a pipe or device"},
+        {"synth pipe.mid --out x.wav", "pipe.mid: is a pipe or device"},
+        {"simulate pipe.mid --out x.png", "pipe.mid: is a pipe or device"},
     };
     for (const Case& c : cases) {
         const Result r = run(std::string(c.args) + " --quiet", dir);

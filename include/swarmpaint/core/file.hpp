@@ -10,6 +10,12 @@ namespace swarmpaint {
 // folder, cannot be opened or cannot be read.
 std::string readTextFile(const std::string& path);
 
+// Throws InputError naming `path` unless it is a regular file (or a link to
+// one): "no such file", "is a directory, not a file", or a pipe, device or
+// socket, which swarmpaint cannot read (a FIFO would block the first open and
+// could be read only once; inputs are opened more than once).
+void requireInputFile(const std::string& path);
+
 // Where the data of an output named `path` goes. Writers replace a regular
 // file atomically: they write `temporary`, a fresh name beside it, and
 // rename it over `target` once complete, so a failed run leaves the old file

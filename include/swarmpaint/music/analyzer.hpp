@@ -242,5 +242,7 @@ std::string toLab(const Analysis& analysis);
 bool hasKey(const Analysis& analysis);
 // toString(analysis.globalKey), or "no key" when !hasKey(analysis).
 std::string keyName(const Analysis& analysis);
+// "72.5 BPM", or "no beat" when no tempo was found (tempoBpm 0).
+std::string tempoName(const Analysis& analysis);
 
 }  // namespace swarmpaint::music
