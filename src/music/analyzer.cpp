@@ -149,6 +149,9 @@ Analysis analyseFrames(const MusicFeatures& f, const AnalysisOptions& options) {
     const ChordModel model(cc);
     a.globalKey = estimateGlobalKey(frames, o.keys);
     a.localKeys = estimateLocalKeys(frames, o.keys);
+    // The key finder works in whole blocks; the last one ends with the music.
+    while (!a.localKeys.empty() && a.localKeys.back().start >= a.duration) a.localKeys.pop_back();
+    if (!a.localKeys.empty()) a.localKeys.back().end = std::min(a.localKeys.back().end, a.duration);
     auto chords = decode(model, f, a.localKeys, o);
     holdChordsThroughRests(chords, o.restHoldSeconds);
     attachKeysAndFunctions(a, chords, o.cadentialSixFour, o.augmentedSixth, o.online ? o.lagSeconds : -1.0);

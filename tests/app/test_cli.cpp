@@ -7,6 +7,7 @@
 #include "swarmpaint/music/midi_file.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -106,7 +107,8 @@ TEST(Cli, AnalyzeWritesLabAndJsonForMidiAndAudio) {
     EXPECT_NE(slurp(dir / "a.lab").find("A:min"), std::string::npos);
 
     // The same notes as audio (a plain sine per note is enough for the plumbing).
-    std::vector<float> audio(static_cast<std::size_t>(t * 44100.0), 0.0f);
+    // 0.37 s of silence at the end: a length that is not whole blocks of anything.
+    std::vector<float> audio(static_cast<std::size_t>((t + 0.37) * 44100.0), 0.0f);
     for (const auto& n : m.notes) {
         const double f = 440.0 * std::pow(2.0, (n.pitch - 69) / 12.0);
         for (auto i = static_cast<std::size_t>(n.start * 44100.0); i < static_cast<std::size_t>(n.end * 44100.0); ++i) {
@@ -117,6 +119,24 @@ TEST(Cli, AnalyzeWritesLabAndJsonForMidiAndAudio) {
     const Result w = run("analyze a-minor.wav --json w.json --quiet", dir);
     ASSERT_EQ(w.code, 0) << w.err;
     EXPECT_NE(slurp(dir / "w.json").find("\"segments\""), std::string::npos);
+
+    // Everything in time lies inside the piece: segments, local keys, beats
+    // (tolerance: one 512-sample hop, 12 ms, of rounding at the end).
+    for (const char* file : {"a.json", "w.json"}) {
+        const auto j = nlohmann::json::parse(slurp(dir / file));
+        const double duration = j["duration_s"];
+        EXPECT_NEAR(duration, file == std::string("a.json") ? t : t + 0.37, 0.05) << file;
+        ASSERT_FALSE(j["local_keys"].empty()) << file;
+        for (const auto* list : {&j["segments"], &j["local_keys"]}) {
+            for (const auto& s : *list) {
+                EXPECT_GE(s["start"].get<double>(), 0.0) << file << " " << s.dump();
+                EXPECT_LT(s["start"].get<double>(), s["end"].get<double>()) << file << " " << s.dump();
+                EXPECT_LE(s["end"].get<double>(), duration + 0.012) << file << " " << s.dump();
+            }
+        }
+        EXPECT_NEAR(j["local_keys"].back()["end"].get<double>(), duration, 0.012) << file;
+        for (const auto& b : j["beats"]) EXPECT_LE(b.get<double>(), duration + 0.012) << file;
+    }
 }
 
 struct BadRun {
