@@ -3,6 +3,7 @@
 #include "commands.hpp"
 #include "swarmpaint/app/music_run.hpp"
 #include "swarmpaint/core/error.hpp"
+#include "swarmpaint/core/file.hpp"
 #include "swarmpaint/core/version.hpp"
 
 #include <algorithm>
@@ -684,6 +685,7 @@ int runCli(const std::vector<std::string>& args) {
 }
 
 int runCli(int argc, char** argv) {
+    removeTemporariesOnSignals();   // Ctrl-C during a render leaves no .tmp- files
     std::vector<std::string> args;
     for (int i = 1; i < argc; ++i) args.emplace_back(argv[i]);
     return runCli(args);

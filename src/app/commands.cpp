@@ -101,7 +101,7 @@ void checkOutputs(const std::vector<NamedPath>& inputs, const std::vector<NamedP
         requireFolderOf(out.path);
         std::error_code ec;
         if (std::filesystem::is_directory(out.path, ec)) throw InputError(out.path, "", "is a folder; " + out.what + " names a file");
-        const OutputPlace place = outputPlace(out.path);
+        const OutputPlace place = resolveOutput(out.path);
         if (place.direct) continue;   // /dev/null and pipes: nothing is replaced
         for (const NamedPath& in : inputs) {
             if (sameFile(place.target, in.path)) {
@@ -109,7 +109,7 @@ void checkOutputs(const std::vector<NamedPath>& inputs, const std::vector<NamedP
             }
         }
         for (std::size_t j = 0; j < i; ++j) {
-            if (sameFile(place.target, outputPlace(outputs[j].path).target)) {
+            if (sameFile(place.target, resolveOutput(outputs[j].path).target)) {
                 throw InputError(out.path, out.what, "is also " + outputs[j].what + "; give each output its own file");
             }
         }

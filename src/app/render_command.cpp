@@ -102,13 +102,14 @@ void checkVideoName(const std::string& path) {
 class VideoOut {
 public:
     VideoOut(const std::string& path, double fps, int width, int height) : m_path(path) {
-        const OutputPlace place = outputPlace(path);   // follows a symlink to the file it names
+        const OutputPlace place = resolveOutput(path);   // follows a symlink to the file it names
         if (place.direct) throw InputError(path, "", "a video is written into a file, not into a device or pipe");
         m_target = place.target;
         const auto p = std::filesystem::absolute(m_target);
         m_temp = (p.parent_path() / ("." + p.stem().string() + ".tmp-" + std::to_string(::getpid()) +
                                      p.extension().string()))
                      .string();
+        trackTemporary(m_temp);   // removed if the render is stopped (Ctrl-C)
         const std::string ext = p.extension().string();
         checkVideoName(path);
         const int fourcc = ext == ".avi" ? cv::VideoWriter::fourcc('M', 'J', 'P', 'G')
@@ -124,6 +125,7 @@ public:
     ~VideoOut() {
         if (m_writer.isOpened()) m_writer.release();
         if (!m_done) std::filesystem::remove(m_temp, m_ec);
+        untrackTemporary(m_temp);
     }
     void add(const canvas::Image8& rgb) {
         cv::Mat in(rgb.height, rgb.width, CV_8UC3, const_cast<std::uint8_t*>(rgb.rgb.data()));

@@ -4,10 +4,13 @@
 
 #include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <signal.h>
 #include <unistd.h>
 
 namespace swarmpaint {
@@ -33,7 +36,68 @@ std::string readTextFile(const std::string& path) {
     return ss.str();
 }
 
-OutputPlace outputPlace(const std::string& path) {
+namespace {
+
+// The tracked temporaries, readable from a signal handler: fixed slots, a
+// slot's name published by `state` (0 free, 1 being written, 2 ready).
+constexpr std::size_t kSlots = 32;
+constexpr std::size_t kPathBytes = 4096;
+struct Slot {
+    std::atomic<int> state{0};
+    char path[kPathBytes];
+};
+Slot g_slots[kSlots];
+
+extern "C" void removeTemporariesAndDie(int signal) {
+    for (Slot& slot : g_slots) {
+        if (slot.state.load() == 2) ::unlink(slot.path);
+    }
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+}
+
+}  // namespace
+
+void trackTemporary(const std::string& path) {
+    if (path.size() >= kPathBytes) return;
+    for (Slot& slot : g_slots) {
+        int expected = 0;
+        if (!slot.state.compare_exchange_strong(expected, 1)) continue;
+        std::memcpy(slot.path, path.c_str(), path.size() + 1);
+        slot.state.store(2);
+        return;
+    }
+}
+
+void untrackTemporary(const std::string& path) {
+    for (Slot& slot : g_slots) {
+        int expected = 2;
+        if (!slot.state.compare_exchange_strong(expected, 1)) continue;
+        if (path == slot.path) {
+            slot.state.store(0);
+            return;
+        }
+        slot.state.store(2);
+    }
+}
+
+void removeTemporariesOnSignals() {
+    static const bool installed = [] {
+        for (int s : {SIGINT, SIGTERM, SIGHUP}) {
+            struct sigaction action {};
+            action.sa_handler = removeTemporariesAndDie;
+            sigemptyset(&action.sa_mask);
+            // A signal that was ignored when we started (nohup) stays ignored.
+            struct sigaction old {};
+            if (::sigaction(s, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+            ::sigaction(s, &action, nullptr);
+        }
+        return true;
+    }();
+    (void)installed;
+}
+
+OutputPlace resolveOutput(const std::string& path) {
     namespace fs = std::filesystem;
     OutputPlace place;
     place.target = path;
@@ -49,23 +113,34 @@ OutputPlace outputPlace(const std::string& path) {
     if (fs::exists(status) && !fs::is_regular_file(status) && !fs::is_directory(status)) {
         place.direct = true;
         place.temporary = place.target;
-        return place;
     }
+    return place;
+}
+
+OutputPlace outputPlace(const std::string& path) {
+    OutputPlace place = resolveOutput(path);
+    if (place.direct) return place;
     static std::atomic<unsigned> counter{0};
     place.temporary = place.target + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+    trackTemporary(place.temporary);
     return place;
 }
 
 int commitOutput(const OutputPlace& place) {
     if (place.direct) return 0;
-    if (std::rename(place.temporary.c_str(), place.target.c_str()) == 0) return 0;
-    const int error = errno;
-    ::unlink(place.temporary.c_str());
+    int error = 0;
+    if (std::rename(place.temporary.c_str(), place.target.c_str()) != 0) {
+        error = errno;
+        ::unlink(place.temporary.c_str());
+    }
+    untrackTemporary(place.temporary);
     return error;
 }
 
 void discardOutput(const OutputPlace& place) {
-    if (!place.direct) ::unlink(place.temporary.c_str());
+    if (place.direct) return;
+    ::unlink(place.temporary.c_str());
+    untrackTemporary(place.temporary);
 }
 
 }  // namespace swarmpaint

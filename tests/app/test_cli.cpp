@@ -392,6 +392,25 @@ TEST(CliRender, OutputsNeverReplaceInputsOtherOutputsOrDevices) {
     }
 }
 
+// A render stopped in the middle (kill, a closed terminal; Ctrl-C the same
+// way): the trace and video under way are removed, nothing half-written
+// stays, and the exit status says it was stopped. (SIGTERM here: a shell
+// starts background jobs with SIGINT ignored.)
+TEST(CliRender, StoppedRenderLeavesNoTemporaries) {
+    const auto dir = swarmpaint::testing::scratchDir("cli-interrupted");
+    writeProgression(dir / "long.mid", 600.0);
+    const Result r = swarmpaint::testing::runCommand(
+        "( '" SWARMPAINT_EXE "' render long.mid --out x.png --trace x.csv --video x.mp4 --quiet & pid=$!; sleep 1.5; "
+        "ls; kill -TERM $pid; wait $pid; echo \"status $?\" )",
+        dir);
+    EXPECT_NE(r.out.find("x.csv.tmp-"), std::string::npos) << r.out;   // the render was under way
+    EXPECT_NE(r.out.find("status 143"), std::string::npos) << r.out << r.err;   // 128 + SIGTERM
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        const std::string name = entry.path().filename().string();
+        EXPECT_TRUE(name == "long.mid") << name;
+    }
+}
+
 TEST(CliRender, AnalyzeStreamsAudioBlockByBlock) {
     const auto dir = swarmpaint::testing::scratchDir("cli-stream");
     writeProgression(dir / "prog.mid", 12.0);

@@ -9,7 +9,10 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <csignal>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace swarmpaint {
 namespace {
@@ -84,6 +87,40 @@ TEST(OutputPlace, DevicesAndPipesAreWrittenInPlace) {
     EXPECT_EQ(pipe.temporary, fifo.string());
     discardOutput(pipe);
     EXPECT_TRUE(fs::is_fifo(fifo));
+}
+
+// A process stopped by a signal removes its tracked temporaries and still
+// dies of that signal; one that commits leaves only the finished file.
+TEST(OutputPlace, ASignalRemovesTheTemporariesAndStillEndsTheProcess) {
+    const fs::path dir = testing::scratchDir("output_place_signal");
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+        const std::string target = (dir / ("out" + std::to_string(sig) + ".png")).string();
+        const std::string video = (dir / ("clip" + std::to_string(sig) + ".mp4")).string();
+        const pid_t child = ::fork();
+        ASSERT_GE(child, 0);
+        if (child == 0) {
+            removeTemporariesOnSignals();
+            const OutputPlace place = outputPlace(target);
+            std::ofstream(place.temporary) << "half a painting";
+            std::ofstream(video) << "half a video";
+            trackTemporary(video);
+            const OutputPlace done = outputPlace(target + ".done");
+            std::ofstream(done.temporary) << "complete";
+            if (commitOutput(done) != 0) ::_exit(3);
+            ::raise(sig);
+            ::_exit(4);   // not reached
+        }
+        int status = 0;
+        ASSERT_EQ(::waitpid(child, &status, 0), child);
+        ASSERT_TRUE(WIFSIGNALED(status)) << status;
+        EXPECT_EQ(WTERMSIG(status), sig);
+        EXPECT_EQ(contents(target + ".done"), "complete");
+        EXPECT_FALSE(fs::exists(target));
+        EXPECT_FALSE(fs::exists(video));
+    }
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
+    }
 }
 
 }  // namespace

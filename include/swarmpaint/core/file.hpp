@@ -31,6 +31,10 @@ struct OutputPlace {
 };
 OutputPlace outputPlace(const std::string& path);
 
+// The target and `direct` of outputPlace(path), with no temporary named:
+// for checking outputs before a job.
+OutputPlace resolveOutput(const std::string& path);
+
 // After the temporary is complete and closed: renames it over the target
 // (nothing when direct). Returns 0 or the errno of the failed rename, after
 // removing the temporary.
@@ -38,5 +42,17 @@ int commitOutput(const OutputPlace& place);
 
 // Removes an unfinished temporary (nothing when direct).
 void discardOutput(const OutputPlace& place);
+
+// Temporaries that a stopped process must not leave behind. outputPlace
+// tracks its temporary until commitOutput or discardOutput; a writer with a
+// temporary of its own (a video) tracks it itself. Up to 32 at a time (more
+// are written as usual, only not cleaned up on a signal).
+void trackTemporary(const std::string& path);
+void untrackTemporary(const std::string& path);
+
+// Installs, once, handlers for SIGINT, SIGTERM and SIGHUP (Ctrl-C, kill, a
+// closed terminal) that remove the tracked temporaries and then let the
+// signal end the process as it would have (same exit status).
+void removeTemporariesOnSignals();
 
 }  // namespace swarmpaint
