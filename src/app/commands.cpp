@@ -7,12 +7,15 @@
 #include "swarmpaint/sim/simulation.hpp"
 #include "swarmpaint/sim/trace.hpp"
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <unistd.h>
 
 namespace swarmpaint::app {
 
@@ -77,9 +80,18 @@ std::string defaultPngName(const std::string& name, const std::string& fallback)
 }
 
 void requireFolderOf(const std::string& path) {
-    const auto dir = std::filesystem::absolute(path).parent_path();
+    namespace fs = std::filesystem;
+    const auto dir = fs::absolute(path).parent_path();
     std::error_code ec;
-    if (!std::filesystem::is_directory(dir, ec)) throw InputError(path, "", "the folder " + dir.string() + " does not exist");
+    if (fs::is_directory(dir, ec)) return;
+    // "song.wav/x.png": say that song.wav is a file, not that a folder is missing.
+    for (fs::path up = dir; !up.empty() && up != up.root_path(); up = up.parent_path()) {
+        if (fs::exists(fs::symlink_status(up, ec))) {
+            if (!fs::is_directory(up, ec)) throw InputError(path, "", up.string() + " is a file, not a folder");
+            break;
+        }
+    }
+    throw InputError(path, "", "the folder " + dir.string() + " does not exist");
 }
 
 namespace {
@@ -102,6 +114,14 @@ void checkOutputs(const std::vector<NamedPath>& inputs, const std::vector<NamedP
         std::error_code ec;
         if (std::filesystem::is_directory(out.path, ec)) throw InputError(out.path, "", "is a folder; " + out.what + " names a file");
         const OutputPlace place = resolveOutput(out.path);
+        // Writable now, not found out after minutes of painting (a read-only
+        // folder or disk; as root only a read-only mount says no).
+        const std::string where = place.direct ? place.target : std::filesystem::absolute(place.target).parent_path().string();
+        if (::access(where.c_str(), W_OK) != 0) {
+            const int error = errno;
+            throw InputError(out.path, "", (place.direct ? "cannot write it: " : "cannot write into the folder " + where + ": ") +
+                                               std::strerror(error));
+        }
         if (place.direct) continue;   // /dev/null and pipes: nothing is replaced
         for (const NamedPath& in : inputs) {
             if (sameFile(place.target, in.path)) {

@@ -11,6 +11,7 @@
 
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -171,7 +172,7 @@ TEST_P(CliBadInput, ExitsTwoWithOneLineAndWritesNothing) {
 
 INSTANTIATE_TEST_SUITE_P(
     Runs, CliBadInput,
-    ::testing::Values(BadRun{"simulate /nonexistent.json", "/nonexistent.json: cannot open"},
+    ::testing::Values(BadRun{"simulate /nonexistent.json", "/nonexistent.json: no such file"},
                       BadRun{"simulate in/broken.json", "in/broken.json: malformed JSON"},
                       BadRun{"simulate in/nan.json", "N = 0"},
                       BadRun{"simulate in/noise.json", "malformed JSON"},
@@ -319,6 +320,7 @@ TEST(CliRender, BadInputIsOneLineAndExitTwoWithNothingWritten) {
         {"synth notes.txt --out x.wav", "not a MIDI file"},
         {"synth prog.mid", "--out"},
         {"render prog.mid --frobnicate", "unknown option"},
+        {"render prog.mid --out notes.txt/x.png", "notes.txt is a file, not a folder"},
         {"render prog.mid --out --seed 3", "--out: needs a value, but the next argument is the option --seed"},
         {"render pipe.mid --out x.png", "pipe.mid: is a pipe or device"},
         {"analyze pipe.mid --lab x.png", "pipe.mid: is a pipe or device"},
@@ -390,6 +392,22 @@ TEST(CliRender, OutputsNeverReplaceInputsOtherOutputsOrDevices) {
     for (const auto& entry : fs::directory_iterator(dir)) {   // no temporaries left behind
         EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
     }
+}
+
+// A folder the user cannot write into is found before the job, not after.
+// (Root may write into any folder but on a read-only disk, so this runs for
+// other users only.)
+TEST(CliRender, AnUnwritableFolderIsRefusedBeforeTheJob) {
+    if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only folders";
+    const auto dir = swarmpaint::testing::scratchDir("cli-unwritable");
+    writeProgression(dir / "prog.mid", 3.0);
+    fs::create_directories(dir / "locked");
+    fs::permissions(dir / "locked", fs::perms::owner_read | fs::perms::owner_exec);
+    const Result r = run("render prog.mid --out locked/x.png --quiet", dir);
+    fs::permissions(dir / "locked", fs::perms::owner_all);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("cannot write into the folder"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("Permission denied"), std::string::npos) << r.err;
 }
 
 // A render stopped in the middle (kill, a closed terminal; Ctrl-C the same

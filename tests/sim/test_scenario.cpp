@@ -198,7 +198,7 @@ TEST(Scenario, UnreadablePathsNameTheFile) {
         loadScenario("/nonexistent/scenario.json");
         FAIL();
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("/nonexistent/scenario.json: cannot open"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("/nonexistent/scenario.json: no such file"), std::string::npos) << e.what();
     }
     const auto dir = swarmpaint::testing::scratchDir("scenario-dir");
     EXPECT_THROW(loadScenario(dir.string()), InputError);
