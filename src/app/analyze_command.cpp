@@ -131,10 +131,13 @@ int runAnalyze(const AnalyzeOptions& o) {
 
     if (o.lab) writeTextAtomically(*o.lab, music::toLab(analysis));
     if (o.json) writeTextAtomically(*o.json, toJson(analysis).dump(1) + "\n");
-    std::printf("%s: %s, %s, %zu chord segments, %.1f s analysed in %.2f s (%.0fx real time)\n", o.path.c_str(),
-                music::keyName(analysis).c_str(), music::tempoName(analysis).c_str(), analysis.segments.size(), analysis.duration, wall,
-                wall > 0.0 ? analysis.duration / wall : 0.0);
-    if (!o.lab && !o.json) std::fputs(music::toLab(analysis).c_str(), stdout);
+    // With no --lab or --json the chords go to stdout, to be piped or saved,
+    // and the summary to stderr, so the two do not mix.
+    const bool labToStdout = !o.lab && !o.json;
+    std::fprintf(labToStdout ? stderr : stdout, "%s: %s, %s, %zu chord segments, %.1f s analysed in %.2f s (%.0fx real time)\n",
+                 o.path.c_str(), music::keyName(analysis).c_str(), music::tempoName(analysis).c_str(), analysis.segments.size(),
+                 analysis.duration, wall, wall > 0.0 ? analysis.duration / wall : 0.0);
+    if (labToStdout) std::fputs(music::toLab(analysis).c_str(), stdout);
     return 0;
 }
 

@@ -7,6 +7,7 @@
 #include "swarmpaint/sim/simulation.hpp"
 #include "swarmpaint/sim/trace.hpp"
 
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -38,7 +39,7 @@ int runSimulate(const SimulateOptions& o) {
 
     const std::string out = o.out ? *o.out : defaultPngName(scenario.name, "scenario");
     // Fail on an unwritable output before spending minutes painting.
-    std::vector<NamedPath> outputs{{"--out", out}};
+    std::vector<NamedPath> outputs{{"--out", out, ".png"}};
     if (o.trace) outputs.push_back({"--trace", *o.trace});
     checkOutputs({{"the scenario", o.scenarioPath}}, outputs);
 
@@ -131,6 +132,16 @@ void checkOutputs(const std::vector<NamedPath>& inputs, const std::vector<NamedP
         for (std::size_t j = 0; j < i; ++j) {
             if (sameFile(place.target, resolveOutput(outputs[j].path).target)) {
                 throw InputError(out.path, out.what, "is also " + outputs[j].what + "; give each output its own file");
+            }
+        }
+        if (!out.extension.empty()) {
+            std::string ext = std::filesystem::path(out.path).extension().string();
+            for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+            if (!ext.empty() && ext != out.extension) {
+                std::string format = out.extension.substr(1);
+                for (char& c : format) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+                throw InputError(out.path, out.what, "is written as " + format + "; name it " + out.extension +
+                                                         " (or leave the extension out)");
             }
         }
     }

@@ -74,6 +74,10 @@ std::string defaultPngName(const std::string& name, const std::string& fallback)
 struct NamedPath {
     std::string what;
     std::string path;
+    // For an output, the format it is written in (".png", ".wav"): a name
+    // with another extension is refused rather than holding a PNG called
+    // .jpg. A name with no extension (/dev/null, "painting") is taken.
+    std::string extension = {};
 };
 
 // Before a long job, every output: not an empty name, in a folder that

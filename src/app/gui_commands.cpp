@@ -254,7 +254,7 @@ int runScreenshot(const ScreenshotOptions& o) {
     std::vector<NamedPath> inputs;
     if (o.scenarioPath) inputs.push_back({"the scenario", *o.scenarioPath});
     if (o.music) inputs.push_back({"the music", *o.music});
-    checkOutputs(inputs, {{"--out", o.out}});
+    checkOutputs(inputs, {{"--out", o.out, ".png"}});
     HeadlessUi ui(std::move(scenario), o.width, o.height, true);
     if (o.music) ui.openMusic(*o.music);
     ui.session().runUntil(o.seconds);

@@ -158,7 +158,7 @@ int runRender(const RenderOptions& o) {
     const mapping::MappingSettings settings = paintSettings(o.paint);
     const sim::RobotSetup setup = paintSetup(o.paint);
     const std::string out = o.out ? *o.out : defaultPngName(std::filesystem::path(o.paint.musicPath).stem().string(), "painting");
-    std::vector<NamedPath> outputs{{"--out", out}};
+    std::vector<NamedPath> outputs{{"--out", out, ".png"}};
     if (o.trace) outputs.push_back({"--trace", *o.trace});
     if (o.video) outputs.push_back({"--video", *o.video});
     checkOutputs(musicInputs(o.paint), outputs);
@@ -222,7 +222,7 @@ int runGallery(const GalleryOptions& o) {
     std::vector<sim::RobotSetup> setups;
     for (const int n : numbers) setups.push_back(sim::loadSetup(n));   // fail early on a bad number
     const mapping::MappingSettings settings = paintSettings(o.paint);
-    checkOutputs(musicInputs(o.paint), {{"--out", o.out}});
+    checkOutputs(musicInputs(o.paint), {{"--out", o.out, ".png"}});
 
     const LoadedMusic music = loadWithProgress(o.paint);
     MusicPaintOptions paint = o.paint;
@@ -264,7 +264,7 @@ int runGallery(const GalleryOptions& o) {
 int runWheel(const WheelOptions& o) {
     std::vector<NamedPath> inputs;
     if (o.mappingFile) inputs.push_back({"the mapping file", *o.mappingFile});
-    checkOutputs(inputs, {{"--out", o.out}});
+    checkOutputs(inputs, {{"--out", o.out, ".png"}});
     const auto key = music::parseKey(o.key);
     if (!key) throw InputError("", "--key", "expected a key such as 'C major' or 'F# minor', got '" + o.key + "'");
     const mapping::MappingSettings settings =
@@ -278,7 +278,7 @@ int runWheel(const WheelOptions& o) {
 
 int runSynth(const SynthCommandOptions& o) {
     requireInputFile(o.midiPath);
-    checkOutputs({{"the MIDI file", o.midiPath}}, {{"--out", o.out}});
+    checkOutputs({{"the MIDI file", o.midiPath}}, {{"--out", o.out, ".wav"}});
     if (!looksLikeMidi(o.midiPath)) {
         throw InputError(o.midiPath, "", "not a MIDI file (no MThd header)");
     }

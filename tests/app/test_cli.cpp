@@ -106,6 +106,12 @@ TEST(Cli, AnalyzeWritesLabAndJsonForMidiAndAudio) {
     EXPECT_NE(json.find("\"tempo_bpm\": 100"), std::string::npos);
     EXPECT_NE(json.find("\"function\""), std::string::npos);
     EXPECT_NE(slurp(dir / "a.lab").find("A:min"), std::string::npos);
+    // With no --lab or --json, stdout is the .lab alone (to pipe or save) and
+    // the summary goes to stderr.
+    const Result piped = run("analyze a-minor.mid --quiet", dir);
+    ASSERT_EQ(piped.code, 0) << piped.err;
+    EXPECT_EQ(piped.out, slurp(dir / "a.lab"));
+    EXPECT_NE(piped.err.find("a-minor.mid: A minor"), std::string::npos) << piped.err;
 
     // The same notes as audio (a plain sine per note is enough for the plumbing).
     // 0.37 s of silence at the end: a length that is not whole blocks of anything.
@@ -321,6 +327,9 @@ TEST(CliRender, BadInputIsOneLineAndExitTwoWithNothingWritten) {
         {"synth prog.mid", "--out"},
         {"render prog.mid --frobnicate", "unknown option"},
         {"render prog.mid --out notes.txt/x.png", "notes.txt is a file, not a folder"},
+        {"render prog.mid --out x.jpg", "x.jpg: --out: is written as PNG; name it .png"},
+        {"gallery prog.mid --setups 1-2 --out x.JPEG", "is written as PNG"},
+        {"synth prog.mid --out x.mp3", "x.mp3: --out: is written as WAV; name it .wav"},
         {"render prog.mid --out --seed 3", "--out: needs a value, but the next argument is the option --seed"},
         {"render pipe.mid --out x.png", "pipe.mid: is a pipe or device"},
         {"analyze pipe.mid --lab x.png", "pipe.mid: is a pipe or device"},
