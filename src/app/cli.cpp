@@ -75,9 +75,10 @@ Options:
   --stream         audio through the streaming analyser, block by block, as
                    live input arrives (16 s windows, decided 0.5 s behind);
                    its key and tempo are the last window's
-  --lag SECONDS    the online decoder's delay (default 0.5)
+  --lag SECONDS    the online or streaming decoder's delay (default 0.5)
   --quiet          no progress bar
-Without --lab or --json the segments are printed.
+Without --lab or --json the segments are printed (stdout), the summary
+goes to stderr.
 )";
 
 const char* const kRenderUsage = R"(Usage: swarmpaint render MUSIC [options]
@@ -358,6 +359,10 @@ int analyzeCommand(const std::vector<std::string>& args) {
         return true;
     });
     if (!go) return kExitOk;
+    if (o.online && o.stream) usageError("--online and --stream: the streaming analyser decodes causally already; give one");
+    if (o.lagSeconds && !o.online && !o.stream) {
+        usageError("--lag: sets the delay of --online or --stream; the offline decoder hears the whole piece");
+    }
     o.path = ArgWalker::single(positional, "analyze", "FILE");
     return runAnalyze(o);
 }

@@ -198,7 +198,9 @@ INSTANTIATE_TEST_SUITE_P(
                       BadRun{"analyze in", "is a directory"},
                       BadRun{"analyze in/noise.json --lab /nonexistent/dir/x.lab", "does not exist"},
                       BadRun{"analyze", "missing FILE"},
-                      BadRun{"analyze SCEN --lag -1", "--lag: must be between 0 and 10"}),
+                      BadRun{"analyze SCEN --lag -1", "--lag: must be between 0 and 10"},
+                      BadRun{"analyze SCEN --lag 0.3", "--lag: sets the delay of --online or --stream"},
+                      BadRun{"analyze SCEN --online --stream", "give one"}),
     [](const ::testing::TestParamInfo<BadRun>& param) {
         std::string n = std::to_string(param.index) + "_" + param.param.args;
         for (char& ch : n) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
