@@ -475,9 +475,32 @@ std::pair<double, double> spanTransition(const ChordModel& model, double seconds
     return {-x, std::log(-std::expm1(-x))};
 }
 
+}  // namespace
+
+double toneSupport(const ChromaFrame& chroma, const Chord& chord) {
+    if (chord.isNoChord()) return 1.0;
+    const PitchClassMask tones = chord.pitchClasses();
+    float strongest = 0.0f;
+    for (int pc = 0; pc < 12; ++pc) {
+        if (tones & (1u << pc)) strongest = std::max(strongest, chroma.treble[pc] + chroma.bass[pc]);
+    }
+    if (!(strongest > 0.0f)) return 0.0;
+    double sum = 0.0;
+    int count = 0;
+    for (int pc = 0; pc < 12; ++pc) {
+        if (!(tones & (1u << pc))) continue;
+        sum += std::min(1.0, static_cast<double>(chroma.treble[pc] + chroma.bass[pc]) / (kSoundingShare * static_cast<double>(strongest)));
+        ++count;
+    }
+    return count > 0 ? sum / count : 0.0;
+}
+
+namespace {
+
 // Segments of equal states along `path`. A segment's confidence is the
 // time-weighted mean of its spans' `spanConfidence`, or when that is empty
-// of the chosen state's emission posterior under flat priors.
+// of the chosen state's emission posterior under flat priors, each times
+// the span's toneSupport of the chord.
 std::vector<ChordSegment> spanSegments(const ChordModel& model, std::span<const ChromaSpan> spans,
                                        std::span<const std::size_t> path, std::span<const double> spanConfidence = {}) {
     std::vector<ChordSegment> out;
@@ -492,6 +515,7 @@ std::vector<ChordSegment> spanSegments(const ChordModel& model, std::span<const 
         } else {
             c = spanConfidence[i];
         }
+        c *= toneSupport(spans[i].chroma, model.chord(path[i]));
         const double d = spans[i].end - spans[i].start;
         conf += d * c;
         weight += d;

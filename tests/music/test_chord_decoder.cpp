@@ -73,6 +73,56 @@ std::vector<Chord> allChords() {
     return out;
 }
 
+// toneSupport against hand counts (kSoundingShare 0.25 of the strongest tone).
+TEST(ChordDecoder, ToneSupportCountsTheChordsTonesThatSound) {
+    const Chord cMajor = makeChord(0, ChordQuality::Maj);
+    ChromaFrame f;
+    EXPECT_EQ(toneSupport(f, cMajor), 0.0);                        // silence shows no chord
+    EXPECT_EQ(toneSupport(f, Chord{}), 1.0);                       // N has nothing to show
+    f.treble[0] = 1.0f;                                            // C alone
+    EXPECT_NEAR(toneSupport(f, cMajor), 1.0 / 3.0, 1e-9);
+    f.bass[7] = 0.5f;                                              // + G in the bass: an open fifth
+    EXPECT_NEAR(toneSupport(f, cMajor), 2.0 / 3.0, 1e-9);
+    f.treble[4] = 0.125f;                                          // + a faint E: half of 0.25
+    EXPECT_NEAR(toneSupport(f, cMajor), (1.0 + 0.5 + 1.0) / 3.0, 1e-6);
+    f.treble[4] = 0.6f;                                            // every tone sounds
+    EXPECT_NEAR(toneSupport(f, cMajor), 1.0, 1e-9);
+    f.treble[2] = 5.0f;                                            // a loud D outside the chord
+    EXPECT_NEAR(toneSupport(f, cMajor), 1.0, 1e-9);                // does not count against it
+    EXPECT_NEAR(toneSupport(f, makeChord(0, ChordQuality::Dom7)), 3.0 / 4.0, 1e-9);   // no Bb
+}
+
+// A span decoder's confidence: near 1 for a full chord, at most about a half
+// when only one of its tones sounds.
+TEST(ChordDecoder, ALoneNoteIsNotASureChord) {
+    const ChordModel model(ChordModelConfig{});
+    std::mt19937 rng(1);
+    const Chord cMajor = makeChord(0, ChordQuality::Maj);
+    auto segmentsOf = [&](auto frameOf) {
+        std::vector<ChromaFrame> frames;
+        for (int k = 0; k < 100; ++k) frames.push_back(frameOf(static_cast<double>(k) * kHop));
+        const auto spans = poolChroma(frames, spanBoundaries({}, frames.back().time + kHop, 1, 0.5));
+        return decodeChordSpansPosterior(model, spans);
+    };
+    const auto full = segmentsOf([&](double t) { return chordFrame(cMajor, t, 0.02, rng); });
+    ASSERT_EQ(full.size(), 1u);
+    EXPECT_GT(full[0].confidence, 0.9);
+    const auto lone = segmentsOf([&](double t) {
+        ChromaFrame f;
+        f.time = t;
+        f.energy = 0.1f;
+        f.treble[9] = 1.0f;
+        f.bass[9] = 1.0f;
+        return f;
+    });
+    ASSERT_FALSE(lone.empty());
+    for (const auto& s : lone) {
+        if (!s.chord.isNoChord()) {
+            EXPECT_LE(s.confidence, 0.34) << toHarte(s.chord);
+        }
+    }
+}
+
 TEST(ChordDecoder, CleanChromaGivesEveryChord) {
     const ChordModel model;
     const Piece p = progression(allChords(), 1.5, 0.0, 1);

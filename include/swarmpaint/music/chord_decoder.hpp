@@ -172,9 +172,21 @@ struct ChordSegment {
     // [0, 1]. decodeChordSpansPosterior: the posterior of the segment's root
     // and triad. The other decoders (Viterbi, and the online ones): the mean
     // emission posterior of the chosen chord under flat priors (evidence
-    // alone, without context).
+    // alone, without context). The span decoders multiply it by the
+    // toneSupport of the chord in each span: a lone note or an open fifth
+    // fits a chord without showing it, and is not a sure one.
     double confidence = 0.0;
 };
+
+// A chroma's tone is sounding when it has at least this share of the
+// strongest of the chord's tones (treble + bass).
+inline constexpr double kSoundingShare = 0.25;
+
+// How much of `chord` sounds in `chroma`: the mean over its tones of
+// min(1, tone / (kSoundingShare x its strongest tone)), treble plus bass.
+// 1 when every tone sounds; a lone note of a triad gives 1/3, an open fifth
+// 2/3. 1 for N (no chord has nothing to show), 0 for a silent chroma.
+double toneSupport(const ChromaFrame& chroma, const Chord& chord);
 
 // Offline: the most likely chord sequence of a whole piece, as segments.
 std::vector<ChordSegment> decodeChords(const ChordModel& model, std::span<const ChromaFrame> frames);
