@@ -24,9 +24,6 @@ struct VectorDeleter {
 struct PvocDeleter {
     void operator()(aubio_pvoc_t* p) const { del_aubio_pvoc(p); }
 };
-struct SpecdescDeleter {
-    void operator()(aubio_specdesc_t* p) const { del_aubio_specdesc(p); }
-};
 struct CvecDeleter {
     void operator()(cvec_t* p) const { del_cvec(p); }
 };
@@ -53,14 +50,47 @@ struct BeatTracker::Impl {
     std::size_t fill = 0;         // samples waiting in input
     std::size_t processed = 0;    // samples given to process()
     std::vector<double> beats;
-    // Onset envelope: spectral flux of each hop (the same window and hop as
-    // the tempo tracker), for our own beat tracker.
+    // Onset envelope: vibrato-suppressed spectral flux of each hop (the same
+    // window and hop as the tempo tracker), for our own beat tracker.
     std::unique_ptr<aubio_pvoc_t, PvocDeleter> pvoc;
-    std::unique_ptr<aubio_specdesc_t, SpecdescDeleter> flux;
     std::unique_ptr<cvec_t, CvecDeleter> grain;
-    std::unique_ptr<fvec_t, VectorDeleter> fluxOut;
     std::vector<float> envelope;
+    // Log magnitudes of the last kFluxLag + 1 hops (a ring).
+    std::vector<std::vector<float>> logMagnitudes;
+    std::size_t hops = 0;
+    float vibratoSuppressedFlux();
 };
+
+// Spectral flux that a vibrato does not excite: each bin's log magnitude
+// against the largest of its bin and its two neighbours kFluxLag hops
+// before, half-wave rectified and summed. A string section's vibrato moves
+// its partials up and down by a bin or so several times a second, which
+// plain flux hears as a stream of onsets at the vibrato's rate (on renders of
+// the dev scores for strings, the tempo was within 4 % of a beat level in
+// under a tenth of the pieces); a new note raises bins that were low all
+// around. The log keeps a loud partial from drowning a soft onset.
+constexpr std::size_t kFluxLag = 2;           // hops (23 ms at 512 / 44.1 kHz)
+constexpr double kFluxCompression = 100.0;    // log(1 + k |X|): loud partials do not drown soft onsets
+
+float BeatTracker::Impl::vibratoSuppressedFlux() {
+    const std::size_t bins = grain->length;
+    std::vector<float>& now = logMagnitudes[hops % logMagnitudes.size()];
+    for (std::size_t j = 0; j < bins; ++j) now[j] = static_cast<float>(std::log1p(kFluxCompression * static_cast<double>(grain->norm[j])));
+    double sum = 0.0;
+    if (hops >= kFluxLag) {
+        const std::vector<float>& before = logMagnitudes[(hops - kFluxLag) % logMagnitudes.size()];
+        for (std::size_t j = 0; j < bins; ++j) {
+            float reference = before[j];
+            if (j > 0) reference = std::max(reference, before[j - 1]);
+            if (j + 1 < bins) reference = std::max(reference, before[j + 1]);
+            sum += static_cast<double>(std::max(0.0f, now[j] - reference));
+        }
+    } else {
+        for (std::size_t j = 0; j < bins; ++j) sum += static_cast<double>(now[j]);
+    }
+    ++hops;
+    return static_cast<float>(sum);
+}
 
 BeatTracker::BeatTracker(double rate, int hop, int window) : m_impl(std::make_unique<Impl>()) {
     if (!(rate >= 1.0 && rate <= 4294967295.0) || rate != std::round(rate)) {
@@ -86,12 +116,11 @@ BeatTracker::BeatTracker(double rate, int hop, int window) : m_impl(std::make_un
     }
     d.beats.reserve(kReservedBeats);
     d.pvoc.reset(new_aubio_pvoc(static_cast<uint_t>(window), static_cast<uint_t>(hop)));
-    d.flux.reset(new_aubio_specdesc("specflux", static_cast<uint_t>(window)));
     d.grain.reset(new_cvec(static_cast<uint_t>(window)));
-    d.fluxOut.reset(new_fvec(1));
-    if (!d.pvoc || !d.flux || !d.grain || !d.fluxOut) {
+    if (!d.pvoc || !d.grain) {
         throw InputError("beat tracker", "", "aubio cannot make an onset detector for window " + std::to_string(window));
     }
+    d.logMagnitudes.assign(kFluxLag + 1, std::vector<float>(d.grain->length, 0.0f));
     // 10 minutes at 86 hops per second before the envelope reallocates.
     d.envelope.reserve(static_cast<std::size_t>(600.0 * rate / hop));
 }
@@ -113,8 +142,7 @@ void BeatTracker::process(std::span<const float> samples) {
         if (d.fill < hop) break;
         d.fill = 0;
         aubio_pvoc_do(d.pvoc.get(), d.input.get(), d.grain.get());
-        aubio_specdesc_do(d.flux.get(), d.grain.get(), d.fluxOut.get());
-        d.envelope.push_back(d.fluxOut->data[0]);
+        d.envelope.push_back(d.vibratoSuppressedFlux());
         aubio_tempo_do(d.tempo.get(), d.input.get(), d.output.get());
         if (d.output->data[0] == 0.0f) continue;
         // aubio_tempo_get_last: the beat in samples from the start, minus aubio's

@@ -433,6 +433,60 @@ TEST(Analyzer, StaccatoChordsCarryOnThroughTheirRests) {
     EXPECT_TRUE(sawRest);
 }
 
+// A bowed string tone: a 60 ms attack, held level, a 5.5 Hz vibrato of
+// +-25 cents on every partial (integrated phase), partials 1/k.
+void addBowedNote(std::vector<float>& out, double start, double end, int pitch, double level, double vibratoPhase) {
+    const double rate = kAnalysisRate;
+    const double f0 = 440.0 * std::pow(2.0, (pitch - 69) / 12.0);
+    const auto a = static_cast<std::size_t>(start * rate), b = std::min(out.size(), static_cast<std::size_t>(end * rate));
+    double phase = 0.0;
+    for (std::size_t i = a; i < b; ++i) {
+        const double t = static_cast<double>(i - a) / rate;
+        const double cents = 25.0 * std::sin(2.0 * std::numbers::pi * 5.5 * t + vibratoPhase);
+        phase += 2.0 * std::numbers::pi * f0 * std::pow(2.0, cents / 1200.0) / rate;
+        const double envelope = level * std::min(1.0, t / 0.06) * std::min(1.0, (end - start - t) / 0.03);
+        double v = 0.0;
+        for (int k = 1; k <= 6 && k * f0 < 0.45 * rate; ++k) v += std::sin(k * phase) / k;
+        out[i] += static_cast<float>(envelope * v);
+    }
+}
+
+// A string quartet's texture: a legato melody in quarter notes
+// over chords held a bar each, every voice with vibrato. The vibrato moves
+// each partial across a bin several times a second, which plain spectral
+// flux hears as a stream of onsets at the vibrato's rate (the beat tracker
+// then found no beat level on string renders of the dev scores); the
+// tracker's flux compares each bin with its neighbours a little earlier.
+// Tolerance: within 4 % of the beat or of twice or half of it (the scorer's
+// Acc2 without 3x and 1/3).
+class StringVibrato : public ::testing::TestWithParam<double> {};
+
+TEST_P(StringVibrato, IsNotABeat) {
+    const double bpm = GetParam();
+    const double beat = 60.0 / bpm;   // s
+    const std::vector<std::vector<int>> chords = {{48, 55, 64}, {45, 57, 64}, {41, 57, 65}, {43, 55, 62}};
+    const int melody[] = {72, 74, 76, 77, 76, 74, 72, 71, 69, 71, 72, 74, 76, 74, 72, 71};
+    const int bars = 12;
+    std::vector<float> audio(static_cast<std::size_t>((bars * 4 * beat + 0.5) * kAnalysisRate), 0.0f);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> phase(0.0, 2.0 * std::numbers::pi);
+    for (int bar = 0; bar < bars; ++bar) {
+        const double t0 = bar * 4 * beat;
+        for (int p : chords[static_cast<std::size_t>(bar) % chords.size()]) addBowedNote(audio, t0, t0 + 4 * beat, p, 0.03, phase(rng));
+        for (int k = 0; k < 4; ++k) {
+            const int note = melody[(4 * bar + k) % 16];
+            addBowedNote(audio, t0 + k * beat, t0 + (k + 1) * beat, note, 0.04, phase(rng));
+        }
+    }
+    const Analysis a = analyseAudio(audio);
+    const double level = a.tempoBpm / bpm;
+    EXPECT_TRUE(std::abs(level - 1.0) < 0.04 || std::abs(level - 2.0) < 0.08 || std::abs(level - 0.5) < 0.02)
+        << a.tempoBpm << " BPM for a " << bpm << " BPM beat";
+}
+
+INSTANTIATE_TEST_SUITE_P(BeatLevel, StringVibrato, ::testing::Values(56.0, 72.0, 96.0, 120.0),
+                         [](const ::testing::TestParamInfo<double>& p) { return std::to_string(static_cast<int>(p.param)) + "bpm"; });
+
 TEST(BeatLevel, SlowMusicIsNotReadAtFourTimesItsBeat) {
     // A 33 BPM adagio tracked at 132 (4x) with chords lasting about two beats:
     // the choice must land on 33 or 66 (x1 or x2 of the beat), never 132.

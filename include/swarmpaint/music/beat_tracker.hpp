@@ -38,8 +38,9 @@ public:
 
     // Beat times so far, in s from the first sample processed, increasing.
     const std::vector<double>& beats() const;
-    // Spectral flux (aubio's "specflux" onset function) of every hop so far:
-    // value k belongs to the window ending at sample (k + 1) * hop. >= 0.
+    // Vibrato-suppressed spectral flux of every hop so far (each bin's rise in
+    // log magnitude over the largest of it and its neighbours two hops
+    // before): value k belongs to the window ending at sample (k + 1) * hop. >= 0.
     const std::vector<float>& onsetEnvelope() const;
     // aubio's current tempo estimate in BPM (0 before it has one).
     double lastBpm() const;
