@@ -93,10 +93,13 @@ canvas::PngText musicRunMetadata(const MusicRun& run, const LoadedMusic& music) 
         std::snprintf(buf, sizeof buf, "%.6g", x);
         return std::string(buf);
     };
+    // The robots come from a setup, not a scenario file: the music names the run.
+    std::erase_if(text, [](const auto& entry) { return entry.first == "swarmpaint:scenario"; });
     for (auto& [key, value] : text) {
         if (key == "Title") value = music.title;
         if (key == "swarmpaint:L_m") key = "swarmpaint:L_m_last";   // tempo-scaled: the value at the end
     }
+    text.emplace_back("swarmpaint:paint_rate_per_s", num(run.simulation().scenario().paintRate));
     text.emplace_back("swarmpaint:music", music.path);
     text.emplace_back("swarmpaint:music_path", music.fromMidi ? "midi" : "audio");
     text.emplace_back("swarmpaint:key", music::keyName(music.analysis));

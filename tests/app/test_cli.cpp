@@ -241,13 +241,19 @@ TEST(CliRender, PaintsMidiRepeatablyWithTheMusicInTheMetadata) {
     swarmpaint::canvas::PngText text;
     const auto image = swarmpaint::canvas::readPng((dir / "a.png").string(), &text);
     EXPECT_EQ(image.width, 128);
-    bool key = false, setup = false;
+    bool key = false, setup = false, music = false, rate = false, scenarioKey = false;
     for (const auto& [k, v] : text) {
         if (k == "swarmpaint:key") key = v == "C major";
         if (k == "swarmpaint:setup") setup = v == "9";
+        if (k == "swarmpaint:music") music = v == "prog.mid";
+        if (k == "swarmpaint:paint_rate_per_s") rate = !v.empty();
+        scenarioKey = scenarioKey || k == "swarmpaint:scenario";   // no scenario file was read
     }
     EXPECT_TRUE(key);
     EXPECT_TRUE(setup);
+    EXPECT_TRUE(music);
+    EXPECT_TRUE(rate);
+    EXPECT_FALSE(scenarioKey);
     // Something was painted.
     int painted = 0;
     for (std::size_t i = 0; i < image.rgb.size(); ++i) painted += image.rgb[i] < 240;
