@@ -139,6 +139,12 @@ const char* const kWheelUsage = R"(Usage: swarmpaint wheel --out FILE.png [--key
 Draws the chord wheel on the canvas: the major, minor and diminished rings,
 each chord at its place on the circle of fifths, coloured by the mix of the
 emotions its harmonic function has in KEY (default "C major").
+
+Options:
+  --out FILE.png    where to write it (required)
+  --key KEY         the key the chords are read in, e.g. "F# minor"
+  --size PIXELS     width and height in pixels (200-4096, default 800)
+  --mapping FILE    emotion and colour settings (JSON), as for render
 )";
 
 const char* const kGuiUsage = R"(Usage: swarmpaint gui [SCENARIO.json | MUSIC] [options]
