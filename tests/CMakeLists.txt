@@ -36,7 +36,7 @@ swarmpaint_add_test(test_canvas unit SOURCES canvas/test_canvas.cpp canvas/test_
 swarmpaint_add_test(test_sim unit SOURCES sim/test_scenario.cpp sim/test_simulation.cpp DEPS swarmpaint::sim)
 swarmpaint_add_test(test_golden golden SOURCES sim/test_golden.cpp DEPS swarmpaint::sim)
 swarmpaint_add_test(test_cli unit SOURCES app/test_cli.cpp app/test_analyze_inputs.cpp DEPS swarmpaint::app)
-swarmpaint_add_test(test_app unit SOURCES app/test_music_painting.cpp app/test_live.cpp DEPS swarmpaint::app)
+swarmpaint_add_test(test_app unit SOURCES app/test_music_painting.cpp app/test_live.cpp app/test_progress.cpp DEPS swarmpaint::app)
 target_compile_definitions(test_cli PRIVATE SWARMPAINT_EXE="$<TARGET_FILE:swarmpaint>")
 add_dependencies(test_cli swarmpaint)
 swarmpaint_add_test(test_music unit SOURCES music/test_midi_file.cpp music/test_chord.cpp music/test_harmonic_function.cpp music/test_chroma.cpp music/test_audio.cpp

@@ -28,4 +28,10 @@ private:
 // True when stderr is a terminal.
 bool stderrIsTerminal();
 
+// The bar's text for `fraction` (0..1) done after `elapsedSeconds`: label,
+// bar, percent and the time left, extrapolated from the pace so far. The
+// first moments (under 1 s or 2 % done) say "estimating": a job's start
+// (reading a file, allocating) says little about its pace.
+std::string formatProgress(const std::string& label, double fraction, double elapsedSeconds);
+
 }  // namespace swarmpaint::app
