@@ -233,26 +233,32 @@ double ternaryGrouping(const std::vector<AnalysedSegment>& segments, const std::
     return (threes + 0.5) / (others + 0.5);
 }
 
-double onsetDensity(std::span<const float> envelope, double rate) {
+OnsetCount countOnsets(std::span<const float> envelope, double rate) {
     const std::size_t n = envelope.size();
-    if (n < 8 || !(rate > 0.0)) return 0.0;
+    if (n < 8 || !(rate > 0.0)) return {};
     std::vector<double> prefix(n + 1, 0.0);
     for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + static_cast<double>(envelope[i]);
     const auto half = static_cast<std::size_t>(std::max(1.0, rate));    // 1 s each side
     const auto near = static_cast<std::size_t>(std::max(1.0, std::round(0.035 * rate)));
-    std::size_t peaks = 0;
+    std::size_t peaks = 0, maxima = 0;
     for (std::size_t i = near; i + near < n; ++i) {
         const float v = envelope[i];
         if (!(v > 0.0f)) continue;
         bool peak = true;
         for (std::size_t j = i - near; j <= i + near && peak; ++j) peak = j == i || envelope[j] <= v;
         if (!peak) continue;
+        ++maxima;
         const std::size_t lo = i > half ? i - half : 0, hi = std::min(n, i + half + 1);
         const double mean = (prefix[hi] - prefix[lo]) / static_cast<double>(hi - lo);
         if (static_cast<double>(v) > 2.0 * mean) ++peaks;
     }
-    return static_cast<double>(peaks) * rate / static_cast<double>(n);
+    OnsetCount out;
+    out.perSecond = static_cast<double>(peaks) * rate / static_cast<double>(n);
+    out.clarity = maxima > 0 ? static_cast<double>(peaks) / static_cast<double>(maxima) : 0.0;
+    return out;
 }
+
+double onsetDensity(std::span<const float> envelope, double rate) { return countOnsets(envelope, rate).perSecond; }
 
 double loudLevel(std::span<const float> samples) {
     const auto block = static_cast<std::size_t>(kAnalysisRate / 2.0);
@@ -481,11 +487,15 @@ Analysis analyseFeatures(const MusicFeatures& features, const AnalysisOptions& o
     Analysis a = analyseFrames(*chordFeatures, options);
     a.beats = haveEnvelope && options.onsetBeatsForTempo ? tracked : features.beats;
     const TempoEstimate tempo = estimateTempoFromBeats(a.beats, features.duration);
-    const double density = features.onsetsPerSecond > 0.0 ? features.onsetsPerSecond
-                           : haveEnvelope ? onsetDensity(features.onsetEnvelope, features.onsetRate)
-                                          : 0.0;
-    double trackedBpm = tempo.bpm;
     const BeatLevelConfig& level = options.beatLevel;
+    double density = features.onsetsPerSecond;   // exact for MIDI
+    if (!(density > 0.0) && haveEnvelope) {
+        // Counted in the envelope only where onsets stand out of it (not a
+        // bowed legato's): 0, not known, leaves the surface rhythm out.
+        const OnsetCount count = countOnsets(features.onsetEnvelope, features.onsetRate);
+        density = count.clarity >= level.minOnsetClarity ? count.perSecond : 0.0;
+    }
+    double trackedBpm = tempo.bpm;
     bool threeTatums = false;
     if (level.ternaryChangeRatio > 0.0) {
         int counted = 0;

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <numbers>
 #include <random>
 #include <string>
@@ -604,6 +605,43 @@ TEST(BeatLevel, A68TrackedInQuartersReportsItsDottedQuarter) {
     o.beatLevel.ternaryChangeRatio = 0.0;
     const double plain = analyseFeatures(f, o).tempoBpm;
     EXPECT_NEAR(std::remainder(std::log2(plain / 150.0), 1.0), 0.0, 1e-6) << plain;   // 150 x 2^k
+}
+
+// Clarity: the share of an envelope's local maxima that stand out as
+// onsets. Struck notes over a quiet floor: most maxima are notes. The same
+// notes barely above a busy floor (a bowed legato whose bow and vibrato keep
+// the flux up): few are, and the count is not used for the metrical level.
+TEST(BeatLevel, OnsetClarityTellsStruckNotesFromABowedLegato) {
+    const double rate = 86.0;
+    std::uint32_t seed = 11;
+    auto noise = [&seed] {
+        seed = seed * 1664525u + 1013904223u;
+        return static_cast<float>(seed >> 8) / 16777216.0f;
+    };
+    // The floor: noise smoothed over 8 values (93 ms), as a flux computed
+    // over overlapping windows is.
+    std::vector<float> floor(static_cast<std::size_t>(60 * rate) + 8);
+    for (float& v : floor) v = noise();
+    std::vector<float> struck(floor.size() - 8), bowed(struck.size());
+    for (std::size_t i = 0; i < struck.size(); ++i) {
+        float smooth = 0.0f;
+        for (std::size_t j = 0; j < 8; ++j) smooth += floor[i + j] / 8.0f;
+        struck[i] = 0.02f * smooth;
+        bowed[i] = 0.5f + 0.5f * smooth;
+    }
+    for (double t = 0.1; t < 59.9; t += 0.5) {   // 2 notes a second
+        const auto k = static_cast<std::size_t>(t * rate);
+        for (std::size_t j = 0; j < 4; ++j) {
+            struck[k + j] += static_cast<float>(1.0 / (1.0 + static_cast<double>(j)));
+            bowed[k + j] += static_cast<float>(0.3 / (1.0 + static_cast<double>(j)));
+        }
+    }
+    const OnsetCount a = countOnsets(struck, rate), b = countOnsets(bowed, rate);
+    EXPECT_NEAR(a.perSecond, 2.0, 0.1);
+    EXPECT_GT(a.clarity, 2.0 * BeatLevelConfig{}.minOnsetClarity) << a.clarity;
+    EXPECT_LT(b.clarity, BeatLevelConfig{}.minOnsetClarity) << b.clarity;
+    std::cout << "  [clarity] struck " << a.clarity << ", bowed " << b.clarity << "\n";
+    EXPECT_EQ(countOnsets({}, rate).clarity, 0.0);
 }
 
 TEST(BeatLevel, OnsetDensityCountsThePeaksOfAnEnvelope) {

@@ -46,6 +46,11 @@ struct BeatLevelConfig {
     // from 2/3 of its tempo. 0 = never.
     double ternaryChangeRatio = 1.5;
     int ternaryMinChanges = 16;       // counted intervals needed before the ratio is trusted
+    // Audio: the surface-rhythm flank is left out when the onsets counted in
+    // the envelope are less clear than this (countOnsets): a string
+    // ensemble's count was a fifth of its notes and put its levels at a
+    // quarter of the beat.
+    double minOnsetClarity = 0.12;
 };
 
 struct AnalysisOptions {
@@ -232,6 +237,18 @@ double ternaryGrouping(const std::vector<AnalysedSegment>& segments, const std::
 // them. Measured on the dev renders against their MIDI: the median piece
 // gets 0.98 of its true onsets (10-90 %: 0.85-1.32).
 double onsetDensity(std::span<const float> envelope, double rate);
+
+// The same count and how clearly the onsets stand out: `clarity` is the
+// share of the envelope's local maxima that pass the test. A struck or
+// plucked instrument's notes rise far above the floor (dev piano and guitar
+// renders: 0.15-0.70); a bowed legato's note changes barely do, and most
+// maxima are the floor's wiggles (string renders: 0.05-0.10), so the count
+// misses most notes there.
+struct OnsetCount {
+    double perSecond = 0.0;
+    double clarity = 0.0;   // 0..1
+};
+OnsetCount countOnsets(std::span<const float> envelope, double rate);
 
 // The segments as a .lab file (start end label, seconds, Harte labels).
 std::string toLab(const Analysis& analysis);
