@@ -42,6 +42,31 @@ canvas::Image8 paintingWithRobots(const sim::Simulation& sim) {
     return image;
 }
 
+namespace {
+
+// Writes `text` at `origin` in at most `maxWidth` pixels: at `scale`, or
+// smaller down to a legible floor, and beyond that without its last words,
+// so that labels of small tiles do not run into their neighbours.
+void putFittedText(cv::Mat& mat, std::string text, cv::Point origin, int maxWidth, double scale, int thickness,
+                   const cv::Scalar& ink) {
+    constexpr double kSmallest = 0.3;   // Hershey scale: about 7 px capitals
+    const auto width = [&](const std::string& t, double s) {
+        int baseline = 0;
+        return cv::getTextSize(t, cv::FONT_HERSHEY_SIMPLEX, s, thickness, &baseline).width;
+    };
+    const int full = width(text, scale);
+    if (full > maxWidth && full > 0) scale = std::max(kSmallest, scale * maxWidth / full);
+    while (width(text, scale) > maxWidth) {
+        const auto cut = text.find_last_of(' ');
+        if (cut == std::string::npos || cut == 0) break;
+        text.erase(cut);
+        while (!text.empty() && (text.back() == ':' || text.back() == ',')) text.pop_back();
+    }
+    cv::putText(mat, text, origin, cv::FONT_HERSHEY_SIMPLEX, scale, ink, thickness, cv::LINE_AA);
+}
+
+}  // namespace
+
 canvas::Image8 contactSheet(const std::vector<canvas::Image8>& tiles, const std::vector<std::string>& labels,
                             int columns, const std::string& title) {
     SP_ASSERT(!tiles.empty() && tiles.size() == labels.size() && columns > 0, "contact sheet needs labelled tiles");
@@ -61,8 +86,8 @@ canvas::Image8 contactSheet(const std::vector<canvas::Image8>& tiles, const std:
     cv::Mat mat = asMat(sheet);
     const cv::Scalar ink(40, 40, 40);
     if (!title.empty()) {
-        cv::putText(mat, title, cv::Point(gap, titleStrip - static_cast<int>(14 * fontScale)), cv::FONT_HERSHEY_SIMPLEX,
-                    1.1 * fontScale, ink, std::max(1, static_cast<int>(2 * fontScale)), cv::LINE_AA);
+        putFittedText(mat, title, cv::Point(gap, titleStrip - static_cast<int>(14 * fontScale)), sheet.width - 2 * gap,
+                      1.1 * fontScale, std::max(1, static_cast<int>(2 * fontScale)), ink);
     }
     for (int k = 0; k < count; ++k) {
         const auto& tile = tiles[static_cast<std::size_t>(k)];
@@ -72,9 +97,8 @@ canvas::Image8 contactSheet(const std::vector<canvas::Image8>& tiles, const std:
         canvas::Image8 copy = tile;
         asMat(copy).copyTo(mat(cv::Rect(x, y, tw, th)));
         cv::rectangle(mat, cv::Rect(x - 1, y - 1, tw + 2, th + 2), cv::Scalar(180, 180, 180), 1);
-        cv::putText(mat, labels[static_cast<std::size_t>(k)], cv::Point(x, y + th + strip - static_cast<int>(10 * fontScale)),
-                    cv::FONT_HERSHEY_SIMPLEX, 0.7 * fontScale, ink, std::max(1, static_cast<int>(1.5 * fontScale)),
-                    cv::LINE_AA);
+        putFittedText(mat, labels[static_cast<std::size_t>(k)], cv::Point(x, y + th + strip - static_cast<int>(10 * fontScale)),
+                      tw + gap / 2, 0.7 * fontScale, std::max(1, static_cast<int>(1.5 * fontScale)), ink);
     }
     return sheet;
 }

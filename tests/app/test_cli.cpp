@@ -290,6 +290,26 @@ TEST(CliRender, GalleryPutsTheSetupsSideBySide) {
     const auto sheet = swarmpaint::canvas::readPng((dir / "g.png").string());
     EXPECT_GT(sheet.width, 2 * 64);    // two columns (about square) of 64 px tiles
     EXPECT_GT(sheet.height, 2 * 64);   // two rows
+
+    // Small tiles in one row: each label stays within its tile and half the
+    // 8 px gap, so the other half of every gap is white from top to bottom
+    // (labels once ran into their neighbours' at 64 px).
+    const Result row = run("gallery prog.mid --setups 1-4 --tile 64 --columns 4 --seconds 2 --out row.png --quiet", dir);
+    ASSERT_EQ(row.code, 0) << row.err;
+    const auto strip = swarmpaint::canvas::readPng((dir / "row.png").string());
+    constexpr int kGap = 8, kTile = 64;
+    ASSERT_EQ(strip.width, kGap + 4 * (kTile + kGap));
+    for (int k = 0; k < 3; ++k) {
+        const int x0 = kGap + k * (kTile + kGap) + kTile + kGap / 2 + 1;
+        int inked = 0;
+        for (int x = x0; x < x0 + kGap / 2 - 2; ++x) {   // short of the next tile's 1 px border
+            for (int y = 30; y < strip.height; ++y) {   // below the title
+                const std::size_t i = 3 * (static_cast<std::size_t>(y) * strip.width + x);
+                inked += strip.rgb[i] < 200 || strip.rgb[i + 1] < 200 || strip.rgb[i + 2] < 200;
+            }
+        }
+        EXPECT_EQ(inked, 0) << "gap after tile " << k << " (x " << x0 << ")";
+    }
 }
 
 TEST(CliRender, SynthWritesTheMidiAsAudio) {
