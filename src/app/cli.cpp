@@ -373,6 +373,14 @@ int analyzeCommand(const std::vector<std::string>& args) {
     return runAnalyze(o);
 }
 
+// A music painting's robots start on a line unless --random-layout: there
+// the seed changes nothing in the picture (only its metadata), say so.
+void warnSeedWithoutRandomLayout(const MusicPaintOptions& o) {
+    if (o.scenario.seed && !o.randomLayout) {
+        warn("--seed: the robots start on a line, which no seed changes; add --random-layout to scatter them");
+    }
+}
+
 // The options render and gallery share; false when `w` holds another one.
 bool takePaintOption(ArgWalker& w, MusicPaintOptions& o) {
     const std::string& arg = w.arg();
@@ -424,6 +432,7 @@ int renderCommand(const std::vector<std::string>& args) {
     });
     if (!go) return kExitOk;
     o.paint.musicPath = ArgWalker::single(positional, "render", "MUSIC file");
+    warnSeedWithoutRandomLayout(o.paint);
     return runRender(o);
 }
 
@@ -470,6 +479,7 @@ int galleryCommand(const std::vector<std::string>& args) {
     });
     if (!go) return kExitOk;
     o.paint.musicPath = ArgWalker::single(positional, "gallery", "MUSIC file");
+    warnSeedWithoutRandomLayout(o.paint);
     return runGallery(o);
 }
 

@@ -258,6 +258,14 @@ TEST(CliRender, PaintsMidiRepeatablyWithTheMusicInTheMetadata) {
     int painted = 0;
     for (std::size_t i = 0; i < image.rgb.size(); ++i) painted += image.rgb[i] < 240;
     EXPECT_GT(painted, 100);
+    // --seed without --random-layout changes nothing in the picture: a warning says so.
+    const Result seeded = run("render prog.mid --seconds 6 --size 128 --seed 5 --out s.png --quiet", dir);
+    ASSERT_EQ(seeded.code, 0) << seeded.err;
+    EXPECT_NE(seeded.err.find("warning: --seed: the robots start on a line"), std::string::npos) << seeded.err;
+    EXPECT_EQ(swarmpaint::canvas::readPng((dir / "s.png").string()).rgb, image.rgb);
+    const Result scattered = run("render prog.mid --seconds 6 --size 128 --seed 5 --random-layout --out r.png --quiet", dir);
+    ASSERT_EQ(scattered.code, 0) << scattered.err;
+    EXPECT_EQ(scattered.err, "");
     // A different setup paints differently.
     const Result c = run("render prog.mid --seconds 6 --size 128 --setup 1 --out c.png --quiet", dir);
     ASSERT_EQ(c.code, 0) << c.err;
