@@ -79,9 +79,17 @@ void HeadlessUi::frame(double wallSeconds, const InjectedInput& input, const Fra
 void HeadlessUi::openMusic(const std::string& path) {
     m_impl->makeCurrent();
     // Loaded as the window's loader loads (MIDI through the synth), but now.
-    m_impl->app->state().message = m_impl->app->installMusic(loadMusic(path, playbackOptions()));
+    const std::string installed = m_impl->app->installMusic(loadMusic(path, playbackOptions()));
+    // Off-screen the painting follows the simulated clock, not a player: the
+    // player stays paused (its Play button says so) and the status says what
+    // happens instead of "playing".
     m_impl->app->player()->pause();
     m_impl->app->player()->seek(0.0);
+    m_impl->app->state().music.audioPath = path;
+    const auto warning = installed.find("; warning: ");
+    m_impl->app->state().message =
+        "painting " + path + " on the simulated clock (silent, off-screen)" +
+        (warning == std::string::npos ? std::string() : installed.substr(warning));
 }
 
 void HeadlessUi::seekMusic(double seconds) {

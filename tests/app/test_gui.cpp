@@ -357,6 +357,9 @@ TEST(GuiMusic, ThePieceDrivesDensitiesLAndThePanels) {
     ASSERT_TRUE(ui.state().music.available);
     EXPECT_TRUE(ui.state().music.loaded);
     EXPECT_FALSE(ui.state().music.playing);   // headless: paused until a frame or a seek says otherwise
+    // ... and the panels say the same: the file in its field, no "playing" in the status.
+    EXPECT_EQ(ui.state().music.audioPath, demoMusic());
+    EXPECT_EQ(ui.state().message.rfind("painting " + demoMusic() + " on the simulated clock", 0), 0u) << ui.state().message;
     EXPECT_FALSE(ui.state().music.timeline.empty());
     EXPECT_EQ(ui.session().sim().stepIndex(), 0);
 
