@@ -56,7 +56,7 @@ nlohmann::json toJson(const music::Analysis& a) {
 void writeTextAtomically(const std::string& path, const std::string& text) {
     const OutputPlace place = outputPlace(path);
     {
-        std::ofstream out(place.temporary, std::ios::binary | std::ios::trunc);
+        std::ofstream out(place.temporary, std::ios::binary | (place.direct ? std::ios::app : std::ios::trunc));
         if (!out) throw InputError(path, "", "cannot write the file");
         out << text;
         out.flush();
@@ -134,7 +134,7 @@ int runAnalyze(const AnalyzeOptions& o) {
     // With no --lab or --json the chords go to stdout, to be piped or saved,
     // and the summary to stderr, so the two do not mix.
     const bool labToStdout = !o.lab && !o.json;
-    std::fprintf(labToStdout ? stderr : stdout, "%s: %s, %s, %zu chord segments, %.1f s analysed in %.2f s (%.0fx real time)\n",
+    std::fprintf(labToStdout ? stderr : reportStream(), "%s: %s, %s, %zu chord segments, %.1f s analysed in %.2f s (%.0fx real time)\n",
                  o.path.c_str(), music::keyName(analysis).c_str(), music::tempoName(analysis).c_str(), analysis.segments.size(),
                  analysis.duration, wall, wall > 0.0 ? analysis.duration / wall : 0.0);
     if (labToStdout) std::fputs(music::toLab(analysis).c_str(), stdout);

@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <set>
 #include <unistd.h>
 
 namespace swarmpaint::app {
@@ -61,10 +62,10 @@ int runSimulate(const SimulateOptions& o) {
     canvas::writePng(out, simulation.canvas().toImage(), sim::runMetadata(simulation));
     if (trace) trace->commit();
     const auto& spec = simulation.canvas().spec();
-    std::printf("wrote %s (%dx%d px, %zu robots, %.1f s simulated in %.2f s, %.0fx real time)\n",
+    std::fprintf(reportStream(), "wrote %s (%dx%d px, %zu robots, %.1f s simulated in %.2f s, %.0fx real time)\n",
                 std::filesystem::absolute(out).c_str(), spec.widthPx, spec.heightPx, scenario.robots.size(),
                 simulation.time(), wall, wall > 0.0 ? simulation.time() / wall : 0.0);
-    if (o.trace) std::printf("wrote %s\n", std::filesystem::absolute(*o.trace).c_str());
+    if (o.trace) std::fprintf(reportStream(), "wrote %s\n", std::filesystem::absolute(*o.trace).c_str());
     return 0;
 }
 
@@ -107,10 +108,17 @@ bool sameFile(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+namespace {
+bool g_reportToStderr = false;
+}  // namespace
+
+std::FILE* reportStream() { return g_reportToStderr ? stderr : stdout; }
+
 void checkOutputs(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs) {
     for (std::size_t i = 0; i < outputs.size(); ++i) {
         const NamedPath& out = outputs[i];
         if (out.path.empty()) throw InputError("", out.what, "is an empty file name");
+        if (isStandardOutput(out.path)) g_reportToStderr = true;
         requireFolderOf(out.path);
         std::error_code ec;
         if (std::filesystem::is_directory(out.path, ec)) throw InputError(out.path, "", "is a folder; " + out.what + " names a file");
@@ -137,7 +145,14 @@ void checkOutputs(const std::vector<NamedPath>& inputs, const std::vector<NamedP
         if (!out.extension.empty()) {
             std::string ext = std::filesystem::path(out.path).extension().string();
             for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-            if (!ext.empty() && ext != out.extension) {
+            // Only the extension of another format is refused: "painting-v1.2"
+            // or "take.final" is a name, not a claim.
+            static const std::set<std::string> kFormats = {
+                ".png", ".jpg", ".jpeg", ".bmp", ".gif", ".tif", ".tiff", ".webp", ".ppm", ".pgm", ".svg", ".pdf", ".exr",
+                ".wav", ".flac", ".ogg", ".oga", ".opus", ".mp3", ".aif", ".aiff", ".m4a", ".aac", ".wv", ".mid", ".midi",
+                ".mp4", ".avi", ".mkv", ".mov", ".webm", ".csv", ".json", ".lab", ".txt"};
+            const bool wave = out.extension == ".wav" && ext == ".wave";
+            if (kFormats.count(ext) && ext != out.extension && !wave) {
                 std::string format = out.extension.substr(1);
                 for (char& c : format) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
                 throw InputError(out.path, out.what, "is written as " + format + "; name it " + out.extension +

@@ -2,6 +2,7 @@
 // The commands behind the command line. Each takes parsed options and
 // returns an exit code; bad input surfaces as swarmpaint::InputError.
 
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
@@ -86,6 +87,11 @@ struct NamedPath {
 // --trace on one path would lose one). Devices and pipes (/dev/null) may be
 // named more than once. Throws InputError naming the output.
 void checkOutputs(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs);
+
+// Where a command's reports ("wrote ...", a summary) go: stdout, or stderr
+// once checkOutputs has seen an output that is stdout itself (--out
+// /dev/stdout | ...), so that the data stays clean.
+std::FILE* reportStream();
 
 // "swarmpaint: warning: TEXT" on stderr, one line; nothing for an empty text.
 void warn(const std::string& text);

@@ -55,11 +55,11 @@ void putFittedText(cv::Mat& mat, std::string text, cv::Point origin, int maxWidt
         return cv::getTextSize(t, cv::FONT_HERSHEY_SIMPLEX, s, thickness, &baseline).width;
     };
     const int full = width(text, scale);
-    if (full > maxWidth && full > 0) scale = std::max(kSmallest, scale * maxWidth / full);
-    while (width(text, scale) > maxWidth) {
+    if (full > maxWidth && full > 0) scale = std::min(scale, std::max(kSmallest, scale * maxWidth / full));
+    while (text.size() > 1 && width(text, scale) > maxWidth) {
+        // The last word, or the last letter of a single long one.
         const auto cut = text.find_last_of(' ');
-        if (cut == std::string::npos || cut == 0) break;
-        text.erase(cut);
+        text.erase(cut == std::string::npos || cut == 0 ? text.size() - 1 : cut);
         while (!text.empty() && (text.back() == ':' || text.back() == ',')) text.pop_back();
     }
     cv::putText(mat, text, origin, cv::FONT_HERSHEY_SIMPLEX, scale, ink, thickness, cv::LINE_AA);

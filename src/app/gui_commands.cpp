@@ -266,7 +266,7 @@ int runScreenshot(const ScreenshotOptions& o) {
     canvas::PngText text = sim::runMetadata(sim);
     text.emplace_back("Software", "swarmpaint screenshot");
     canvas::writePng(o.out, image, text);
-    std::printf("wrote %s (%dx%d window after %.2f s simulated)\n", std::filesystem::absolute(o.out).c_str(), image.width,
+    std::fprintf(reportStream(), "wrote %s (%dx%d window after %.2f s simulated)\n", std::filesystem::absolute(o.out).c_str(), image.width,
                 image.height, sim.time());
 
     if (o.benchFrames) {
@@ -274,7 +274,7 @@ int runScreenshot(const ScreenshotOptions& o) {
         const auto start = Clock::now();
         for (int i = 0; i < *o.benchFrames; ++i) ui.frame(1.0 / 60.0);
         const double span = std::chrono::duration<double>(Clock::now() - start).count();
-        std::printf("screenshot: %d frames in %.2f s: %.1f frames per second (%dx%d off-screen, N = %zu)\n", *o.benchFrames, span,
+        std::fprintf(reportStream(), "screenshot: %d frames in %.2f s: %.1f frames per second (%dx%d off-screen, N = %zu)\n", *o.benchFrames, span,
                     *o.benchFrames / span, o.width, o.height, sim.scenario().robots.size());
     }
     return 0;

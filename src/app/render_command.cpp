@@ -90,8 +90,15 @@ mapping::MusicPainter makePainter(const mapping::MappingSettings& settings, cons
 }
 
 // The containers OpenCV's FFmpeg writer takes with the codecs we ask for.
+std::string lowerExtension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
 void checkVideoName(const std::string& path) {
-    const std::string ext = std::filesystem::path(path).extension().string();
+    const std::string ext = lowerExtension(path);
+    if (resolveOutput(path).direct) throw InputError(path, "", "a video is written into a file, not into a device or pipe");
     if (ext != ".mp4" && ext != ".avi") {
         throw InputError(path, "", "videos are written as .mp4 (MPEG-4) or .avi (Motion JPEG), not '" + ext + "'");
     }
@@ -110,7 +117,7 @@ public:
                                      p.extension().string()))
                      .string();
         trackTemporary(m_temp);   // removed if the render is stopped (Ctrl-C)
-        const std::string ext = p.extension().string();
+        const std::string ext = lowerExtension(path);
         checkVideoName(path);
         const int fourcc = ext == ".avi" ? cv::VideoWriter::fourcc('M', 'J', 'P', 'G')
                                          : cv::VideoWriter::fourcc('m', 'p', '4', 'v');
@@ -161,8 +168,8 @@ int runRender(const RenderOptions& o) {
     std::vector<NamedPath> outputs{{"--out", out, ".png"}};
     if (o.trace) outputs.push_back({"--trace", *o.trace});
     if (o.video) outputs.push_back({"--video", *o.video});
-    checkOutputs(musicInputs(o.paint), outputs);
     if (o.video) checkVideoName(*o.video);
+    checkOutputs(musicInputs(o.paint), outputs);
 
     const auto start = Clock::now();
     const LoadedMusic music = loadWithProgress(o.paint);
@@ -200,15 +207,15 @@ int runRender(const RenderOptions& o) {
     canvas::writePng(out, run.simulation().canvas().toImage(), musicRunMetadata(run, music));
     if (trace) trace->commit();
     if (video) video->commit();
-    std::printf("%s: %s, %s, %zu chord changes\n", music.title.c_str(),
+    std::fprintf(reportStream(), "%s: %s, %s, %zu chord changes\n", music.title.c_str(),
                 music::keyName(music.analysis).c_str(), music::tempoName(music.analysis).c_str(),
                 run.painter().events().size());
-    std::printf("wrote %s (%dx%d px, %zu robots, %.1f s of music painted in %.2f s, %.0fx real time; %.2f s in all)\n",
+    std::fprintf(reportStream(), "wrote %s (%dx%d px, %zu robots, %.1f s of music painted in %.2f s, %.0fx real time; %.2f s in all)\n",
                 std::filesystem::absolute(out).c_str(), spec.widthPx, spec.heightPx, scenario.robots.size(),
                 run.time(), paintWall, paintWall > 0.0 ? run.time() / paintWall : 0.0, wall);
-    if (o.trace) std::printf("wrote %s\n", std::filesystem::absolute(*o.trace).c_str());
+    if (o.trace) std::fprintf(reportStream(), "wrote %s\n", std::filesystem::absolute(*o.trace).c_str());
     if (video) {
-        std::printf("wrote %s (%d frames, %.1f s at %.0f fps)\n", std::filesystem::absolute(*o.video).c_str(),
+        std::fprintf(reportStream(), "wrote %s (%d frames, %.1f s at %.0f fps)\n", std::filesystem::absolute(*o.video).c_str(),
                     video->frames(), video->frames() / o.videoFps, o.videoFps);
     }
     return 0;
@@ -257,7 +264,7 @@ int runGallery(const GalleryOptions& o) {
                               music::tempoName(music.analysis) + ")";
     canvas::writePng(o.out, contactSheet(tiles, labels, columns, title),
                      {{"Software", "swarmpaint"}, {"Title", "gallery of " + music.title}, {"swarmpaint:music", music.path}});
-    std::printf("wrote %s (%zu setups)\n", std::filesystem::absolute(o.out).c_str(), tiles.size());
+    std::fprintf(reportStream(), "wrote %s (%zu setup%s)\n", std::filesystem::absolute(o.out).c_str(), tiles.size(), tiles.size() == 1 ? "" : "s");
     return 0;
 }
 
@@ -272,7 +279,7 @@ int runWheel(const WheelOptions& o) {
     const auto palette = bundledPalette();
     canvas::writePng(o.out, chordWheelPicture(settings, palette, *key, o.sizePx),
                      {{"Software", "swarmpaint"}, {"Title", "chord wheel in " + music::toString(*key)}});
-    std::printf("wrote %s\n", std::filesystem::absolute(o.out).c_str());
+    std::fprintf(reportStream(), "wrote %s\n", std::filesystem::absolute(o.out).c_str());
     return 0;
 }
 
@@ -289,7 +296,7 @@ int runSynth(const SynthCommandOptions& o) {
             .audio;
     bar.finish();
     music::writeWav(o.out, audio, music::kAnalysisRate);
-    std::printf("wrote %s (%.1f s, mono, %.0f Hz)\n", std::filesystem::absolute(o.out).c_str(),
+    std::fprintf(reportStream(), "wrote %s (%.1f s, mono, %.0f Hz)\n", std::filesystem::absolute(o.out).c_str(),
                 static_cast<double>(audio.size()) / music::kAnalysisRate, music::kAnalysisRate);
     return 0;
 }

@@ -306,7 +306,7 @@ void writePng(const std::string& path, const Image8& image, const PngText& text)
     }
 
     const OutputPlace place = outputPlace(path);
-    const int fd = ::open(place.temporary.c_str(), place.direct ? O_WRONLY | O_CLOEXEC : O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    const int fd = openOutput(place);
     if (fd < 0) throw InputError(path, "", "cannot write PNG: " + errnoText(errno));
     std::FILE* file = ::fdopen(fd, "wb");
     if (file == nullptr) {

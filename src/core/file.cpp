@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 #include <signal.h>
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace swarmpaint {
@@ -70,14 +72,12 @@ void trackTemporary(const std::string& path) {
 }
 
 void untrackTemporary(const std::string& path) {
+    // Names are compared while the slot stays readable to the handler; only
+    // the one that matches is freed (a name is written only into a free slot).
     for (Slot& slot : g_slots) {
+        if (slot.state.load() != 2 || path != slot.path) continue;
         int expected = 2;
-        if (!slot.state.compare_exchange_strong(expected, 1)) continue;
-        if (path == slot.path) {
-            slot.state.store(0);
-            return;
-        }
-        slot.state.store(2);
+        if (slot.state.compare_exchange_strong(expected, 0)) return;
     }
 }
 
@@ -97,24 +97,56 @@ void removeTemporariesOnSignals() {
     (void)installed;
 }
 
+namespace {
+
+// /dev/stdout, /dev/fd/3, /proc/self/fd/1: the name of a descriptor some
+// program (or a shell's redirection) holds open.
+bool namesADescriptor(const std::filesystem::path& p) {
+    const std::string s = std::filesystem::absolute(p).lexically_normal().string();
+    if (s == "/dev/stdout" || s == "/dev/stderr" || s == "/dev/stdin" || s.rfind("/dev/fd/", 0) == 0) return true;
+    return s.rfind("/proc/", 0) == 0 && s.find("/fd/") != std::string::npos;
+}
+
+}  // namespace
+
 OutputPlace resolveOutput(const std::string& path) {
     namespace fs = std::filesystem;
     OutputPlace place;
     place.target = path;
     std::error_code ec;
-    // The file a link names, through a chain of links (a dangling link names a new file).
-    for (int hops = 0; hops < 40 && fs::is_symlink(fs::symlink_status(place.target, ec)); ++hops) {
+    const auto direct = [&] {
+        place.direct = true;
+        place.target = place.temporary = path;   // opened by the name given; the kernel follows it
+        return place;
+    };
+    // What the name ends at, as the kernel follows it: a device, pipe or socket.
+    const fs::file_status end = fs::status(path, ec);
+    if (fs::exists(end) && !fs::is_regular_file(end) && !fs::is_directory(end)) return direct();
+    // The file a link names, through a chain of links (a dangling link names a
+    // new file). A descriptor's name on the way (stdout redirected into a
+    // file) is written into, never replaced: the file is the shell's.
+    for (int hops = 0; hops < 40; ++hops) {
+        if (namesADescriptor(place.target)) return direct();
+        if (!fs::is_symlink(fs::symlink_status(place.target, ec))) break;
         fs::path next = fs::read_symlink(place.target, ec);
         if (ec) break;
         if (next.is_relative()) next = fs::path(place.target).parent_path() / next;
         place.target = next.string();
     }
-    const fs::file_status status = fs::status(place.target, ec);
-    if (fs::exists(status) && !fs::is_regular_file(status) && !fs::is_directory(status)) {
-        place.direct = true;
-        place.temporary = place.target;
-    }
     return place;
+}
+
+int openOutput(const OutputPlace& place) {
+    // Written into: appended, so a file behind a redirection (">> log") keeps
+    // what it had; a fresh temporary otherwise, never one that exists.
+    return place.direct ? ::open(place.temporary.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC)
+                        : ::open(place.temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+}
+
+bool isStandardOutput(const std::string& path) {
+    struct stat a {}, b {};
+    if (::stat(path.c_str(), &a) != 0 || ::fstat(STDOUT_FILENO, &b) != 0) return false;
+    return a.st_dev == b.st_dev && a.st_ino == b.st_ino;
 }
 
 OutputPlace outputPlace(const std::string& path) {

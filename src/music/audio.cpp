@@ -457,8 +457,7 @@ void putTag(std::vector<std::uint8_t>& out, const char* tag) {
 class TempFile {
 public:
     explicit TempFile(const std::string& path) : m_path(path), m_place(outputPlace(path)) {
-        m_fd = ::open(m_place.temporary.c_str(),
-                      m_place.direct ? O_WRONLY | O_CLOEXEC : O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        m_fd = openOutput(m_place);
         if (m_fd < 0) throw InputError(m_path, "", "cannot write WAV file: " + errnoText(errno));
     }
     ~TempFile() {

@@ -694,7 +694,7 @@ std::vector<std::uint8_t> writeMidi(const MidiFile& file) { return Encoder(file,
 void writeMidiFile(const std::string& path, const MidiFile& file) {
     const std::vector<std::uint8_t> bytes = Encoder(file, path).encode();
     const OutputPlace place = outputPlace(path);
-    const int fd = ::open(place.temporary.c_str(), place.direct ? O_WRONLY | O_CLOEXEC : O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    const int fd = openOutput(place);
     if (fd < 0) throw InputError(path, "", "cannot write MIDI file: " + errnoText(errno));
     const auto failWrite = [&](int error) {
         ::close(fd);

@@ -399,7 +399,8 @@ TEST(CliRender, OutputsNeverReplaceInputsOtherOutputsOrDevices) {
         {"render prog.mid --out prog.mid", "is the music as well"},
         {"render prog.mid --out alias.mid", "is the music as well"},   // through a link
         {"render prog.mid --out x.png --trace x.png", "give each output its own file"},
-        {"render prog.mid --out x.png --video ./x.png", "give each output its own file"},
+        {"render prog.mid --out x.png --video x.mp4 --trace ./x.mp4", "give each output its own file"},
+        {"render prog.mid --out x.png --video /dev/null", "a video is written into a file"},
         {"render prog.mid --out folder", "is a folder"},
         {"render prog.mid --out ''", "empty file name"},
         {"synth prog.mid --out prog.mid", "is the MIDI file as well"},
@@ -416,6 +417,7 @@ TEST(CliRender, OutputsNeverReplaceInputsOtherOutputsOrDevices) {
         EXPECT_TRUE(fs::is_symlink(dir / "alias.mid")) << c.args;
         EXPECT_FALSE(fs::exists(dir / "x.png")) << c.args;
         EXPECT_FALSE(fs::exists(dir / "x.txt")) << c.args;
+        EXPECT_FALSE(fs::exists(dir / "x.mp4")) << c.args;
     }
 
     // A link as the output: the file it names gets the painting, the link stays.
@@ -434,6 +436,25 @@ TEST(CliRender, OutputsNeverReplaceInputsOtherOutputsOrDevices) {
     r = run("analyze prog.mid --lab /dev/null --json /dev/null --quiet", dir);
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(fs::is_character_file("/dev/null"));
+
+    // stdout as an output, piped or redirected: the data goes there and the
+    // reports go to stderr; a file behind ">>" keeps what it had.
+    r = swarmpaint::testing::runCommand("( '" SWARMPAINT_EXE "' wheel --size 200 --out /dev/stdout | wc -c )", dir);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_GT(std::atoi(r.out.c_str()), 1000) << r.out;   // a PNG, and no "wrote" line in it
+    EXPECT_NE(r.err.find("wrote"), std::string::npos) << r.err;
+    { std::ofstream(dir / "log.lab") << "old line\n"; }
+    r = swarmpaint::testing::runCommand(
+        "( '" SWARMPAINT_EXE "' analyze prog.mid --lab /dev/stdout --quiet >> log.lab ) && cat log.lab", dir);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.out.rfind("old line\n", 0), 0u) << r.out;
+    EXPECT_NE(r.out.find("C:maj"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("analysed in"), std::string::npos) << r.out;   // the summary went to stderr
+    // A name whose "extension" is no format is a name.
+    r = run("wheel --size 200 --out painting-v1.2", dir);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(dir / "painting-v1.2"));
+
     for (const auto& entry : fs::directory_iterator(dir)) {   // no temporaries left behind
         EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
     }

@@ -99,6 +99,9 @@ TEST(OutputPlace, ASignalRemovesTheTemporariesAndStillEndsTheProcess) {
         const pid_t child = ::fork();
         ASSERT_GE(child, 0);
         if (child == 0) {
+            // A runner started with the signal ignored (nohup, a background
+            // job) passes that on; the handler keeps an ignored signal ignored.
+            std::signal(sig, SIG_DFL);
             removeTemporariesOnSignals();
             const OutputPlace place = outputPlace(target);
             std::ofstream(place.temporary) << "half a painting";

@@ -32,8 +32,19 @@ struct OutputPlace {
 OutputPlace outputPlace(const std::string& path);
 
 // The target and `direct` of outputPlace(path), with no temporary named:
-// for checking outputs before a job.
+// for checking outputs before a job. A name that goes through a descriptor
+// (/dev/stdout, /dev/fd/N, /proc/self/fd/N) is direct too, whatever it ends
+// at: a shell's "> file" is the shell's to replace, not ours.
 OutputPlace resolveOutput(const std::string& path);
+
+// Opens place.temporary for writing: a direct output appended to (">> log"
+// keeps its lines), a temporary created fresh (never an existing file).
+// Returns the descriptor, or -1 with errno set.
+int openOutput(const OutputPlace& place);
+
+// Whether `path` is the file this process's stdout writes to (then reports
+// such as "wrote ..." belong on stderr).
+bool isStandardOutput(const std::string& path);
 
 // After the temporary is complete and closed: renames it over the target
 // (nothing when direct). Returns 0 or the errno of the failed rename, after
