@@ -109,16 +109,14 @@ void checkVideoName(const std::string& path) {
 class VideoOut {
 public:
     VideoOut(const std::string& path, double fps, int width, int height) : m_path(path) {
-        const OutputPlace place = resolveOutput(path);   // follows a symlink to the file it names
-        if (place.direct) throw InputError(path, "", "a video is written into a file, not into a device or pipe");
-        m_target = place.target;
+        checkVideoName(path);                               // a file named .mp4 or .avi
+        m_target = resolveOutput(path).target;             // follows a symlink to the file it names
         const auto p = std::filesystem::absolute(m_target);
         m_temp = (p.parent_path() / ("." + p.stem().string() + ".tmp-" + std::to_string(::getpid()) +
                                      p.extension().string()))
                      .string();
         trackTemporary(m_temp);   // removed if the render is stopped (Ctrl-C)
         const std::string ext = lowerExtension(path);
-        checkVideoName(path);
         const int fourcc = ext == ".avi" ? cv::VideoWriter::fourcc('M', 'J', 'P', 'G')
                                          : cv::VideoWriter::fourcc('m', 'p', '4', 'v');
         // Even sizes: most encoders need them.
@@ -126,6 +124,7 @@ public:
         // FFmpeg directly: OpenCV's other backends print warnings of their own.
         m_writer.open(m_temp, cv::CAP_FFMPEG, fourcc, fps, m_size);
         if (!m_writer.isOpened()) {
+            untrackTemporary(m_temp);   // no destructor runs for a constructor that throws
             throw InputError(path, "", "cannot write the video (OpenCV's FFmpeg writer refused '" + ext + "')");
         }
     }
