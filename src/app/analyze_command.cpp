@@ -16,7 +16,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 
 namespace swarmpaint::app {
 namespace {
@@ -55,15 +54,16 @@ nlohmann::json toJson(const music::Analysis& a) {
 // device or pipe is written in place, see outputPlace).
 void writeTextAtomically(const std::string& path, const std::string& text) {
     const OutputPlace place = outputPlace(path);
-    {
-        std::ofstream out(place.temporary, std::ios::binary | (place.direct ? std::ios::app : std::ios::trunc));
-        if (!out) throw InputError(path, "", "cannot write the file");
-        out << text;
-        out.flush();
-        if (!out) {
-            discardOutput(place);
-            throw InputError(path, "", "error while writing (disk full?)");
-        }
+    std::FILE* out = openOutputFile(place);
+    if (!out) {
+        const int error = errno;
+        discardOutput(place);
+        throw InputError(path, "", std::string("cannot write the file: ") + std::strerror(error));
+    }
+    const bool written = std::fwrite(text.data(), 1, text.size(), out) == text.size();
+    if (std::fclose(out) != 0 || !written) {
+        discardOutput(place);
+        throw InputError(path, "", "error while writing (disk full?)");
     }
     if (const int error = commitOutput(place)) {
         throw InputError(path, "", std::string("cannot move the file into place: ") + std::strerror(error));

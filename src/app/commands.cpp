@@ -106,15 +106,20 @@ bool sameFile(const std::string& a, const std::string& b) {
     return !ca.empty() && ca == cb;
 }
 
-}  // namespace
-
-namespace {
 bool g_reportToStderr = false;
+
 }  // namespace
 
 std::FILE* reportStream() { return g_reportToStderr ? stderr : stdout; }
 
+std::string lowerExtension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
 void checkOutputs(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs) {
+    std::vector<std::string> targets;   // of the outputs checked so far
     for (std::size_t i = 0; i < outputs.size(); ++i) {
         const NamedPath& out = outputs[i];
         if (out.path.empty()) throw InputError("", out.what, "is an empty file name");
@@ -123,6 +128,7 @@ void checkOutputs(const std::vector<NamedPath>& inputs, const std::vector<NamedP
         std::error_code ec;
         if (std::filesystem::is_directory(out.path, ec)) throw InputError(out.path, "", "is a folder; " + out.what + " names a file");
         const OutputPlace place = resolveOutput(out.path);
+        targets.push_back(place.direct ? std::string() : place.target);
         // Writable now, not found out after minutes of painting (a read-only
         // folder or disk; as root only a read-only mount says no).
         const std::string where = place.direct ? place.target : std::filesystem::absolute(place.target).parent_path().string();
@@ -138,13 +144,12 @@ void checkOutputs(const std::vector<NamedPath>& inputs, const std::vector<NamedP
             }
         }
         for (std::size_t j = 0; j < i; ++j) {
-            if (sameFile(place.target, resolveOutput(outputs[j].path).target)) {
+            if (!targets[j].empty() && sameFile(place.target, targets[j])) {
                 throw InputError(out.path, out.what, "is also " + outputs[j].what + "; give each output its own file");
             }
         }
         if (!out.extension.empty()) {
-            std::string ext = std::filesystem::path(out.path).extension().string();
-            for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+            const std::string ext = lowerExtension(out.path);
             // Only the extension of another format is refused: "painting-v1.2"
             // or "take.final" is a name, not a claim.
             static const std::set<std::string> kFormats = {

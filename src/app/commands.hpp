@@ -65,6 +65,9 @@ bool looksLikeMidi(const std::string& path);
 // into does not exist: checked before a long job, never after it.
 void requireFolderOf(const std::string& path);
 
+// The extension of `path`, lower case (".png" for "X.PNG"; "" for none).
+std::string lowerExtension(const std::string& path);
+
 // "<name>.png" in the current folder, from the last part of `name` only
 // (`fallback` when that is empty or hidden): a file's or scenario's name
 // never chooses where the default output goes.

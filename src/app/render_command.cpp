@@ -90,12 +90,6 @@ mapping::MusicPainter makePainter(const mapping::MappingSettings& settings, cons
 }
 
 // The containers OpenCV's FFmpeg writer takes with the codecs we ask for.
-std::string lowerExtension(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return ext;
-}
-
 void checkVideoName(const std::string& path) {
     const std::string ext = lowerExtension(path);
     if (resolveOutput(path).direct) throw InputError(path, "", "a video is written into a file, not into a device or pipe");

@@ -10,8 +10,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <signal.h>
+
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -141,6 +142,18 @@ int openOutput(const OutputPlace& place) {
     // what it had; a fresh temporary otherwise, never one that exists.
     return place.direct ? ::open(place.temporary.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC)
                         : ::open(place.temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+}
+
+std::FILE* openOutputFile(const OutputPlace& place) {
+    const int fd = openOutput(place);
+    if (fd < 0) return nullptr;
+    std::FILE* file = ::fdopen(fd, "wb");   // "w" here does not truncate: the descriptor's flags stand
+    if (!file) {
+        const int error = errno;
+        ::close(fd);
+        errno = error;
+    }
+    return file;
 }
 
 bool isStandardOutput(const std::string& path) {

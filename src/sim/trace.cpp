@@ -19,8 +19,12 @@ void appendNumber(std::string& line, double x) {
 
 TraceWriter::TraceWriter(std::string path) : m_path(std::move(path)) {
     m_place = outputPlace(m_path);
-    m_file = std::fopen(m_place.temporary.c_str(), m_place.direct ? "ab" : "wb");
-    if (!m_file) throw InputError(m_path, "", std::string("cannot write the trace: ") + std::strerror(errno));
+    m_file = openOutputFile(m_place);
+    if (!m_file) {
+        const int error = errno;
+        discardOutput(m_place);
+        throw InputError(m_path, "", std::string("cannot write the trace: ") + std::strerror(error));
+    }
     static const char header[] =
         "t,robot,x,y,theta,v,omega,alpha_c,alpha_m,alpha_y,mass_c,mass_m,mass_y,cx_c,cy_c,cx_m,cy_m,cx_y,cy_y\n";
     std::fputs(header, m_file);

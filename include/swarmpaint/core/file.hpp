@@ -2,6 +2,7 @@
 // Reading a user's file whole, with the one-line errors the command line
 // prints; and where an output file is written.
 
+#include <cstdio>
 #include <string>
 
 namespace swarmpaint {
@@ -41,6 +42,8 @@ OutputPlace resolveOutput(const std::string& path);
 // keeps its lines), a temporary created fresh (never an existing file).
 // Returns the descriptor, or -1 with errno set.
 int openOutput(const OutputPlace& place);
+// The same as a stdio stream ("wb" over that descriptor); nullptr with errno set.
+std::FILE* openOutputFile(const OutputPlace& place);
 
 // Whether `path` is the file this process's stdout writes to (then reports
 // such as "wrote ..." belong on stderr).
