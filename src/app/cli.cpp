@@ -5,6 +5,7 @@
 #include "swarmpaint/core/error.hpp"
 #include "swarmpaint/core/file.hpp"
 #include "swarmpaint/core/version.hpp"
+#include "swarmpaint/sim/scenario.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -292,7 +293,7 @@ bool takeScenarioOption(ArgWalker& w, ScenarioOverrides& o) {
         o.setup = w.value();
     } else if (arg == "--seconds") {
         const double s = parseDouble(arg, w.value());
-        if (!(s > 0.0 && s <= 86400.0)) usageError("--seconds: must be > 0 and at most 86400 (a day)");
+        if (!(s > 0.0 && s <= sim::kMaxDurationSeconds)) usageError("--seconds: must be > 0 and at most 86400 (a day)");
         o.seconds = s;
     } else if (arg == "--L") {
         const double L = parseDouble(arg, w.value());

@@ -15,7 +15,7 @@ namespace swarmpaint::sim {
 namespace {
 
 constexpr double kMaxDt = 0.1;          // seconds; coarser steps make the trails polygonal
-constexpr double kMaxDuration = 86400.0; // seconds: a day of painting (a kiosk paints piece after piece)
+constexpr double kMaxDuration = kMaxDurationSeconds;
 constexpr int kMinPixels = 16;
 constexpr int kMaxPixels = 8192;
 

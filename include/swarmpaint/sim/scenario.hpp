@@ -92,6 +92,10 @@ struct Scenario {
 
 // Reads a scenario; throws InputError naming the file and field for bad input.
 Scenario loadScenario(const std::string& path);
+// The longest run a scenario (duration_s) or --seconds asks for: a day of
+// painting (a kiosk paints piece after piece), in seconds.
+inline constexpr double kMaxDurationSeconds = 86400.0;
+
 Scenario parseScenario(const std::string& jsonText, const std::string& displayName);
 
 // The paper's setups by number (1..13), from assets/setups, or a setup file.
