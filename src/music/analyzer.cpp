@@ -525,12 +525,26 @@ Analysis analyseMidi(const MidiFile& midi, const AnalysisOptions& options) {
     // Tempo from the file's own tempo map: the time-weighted median of the
     // quarter-note tempo, or of the dotted quarter in a compound metre.
     {
-        std::vector<std::pair<double, double>> spans;   // (bpm, seconds)
-        for (std::size_t i = 0; i < midi.tempos.size(); ++i) {
-            const double start = midi.tempos[i].time;
-            const double end = i + 1 < midi.tempos.size() ? midi.tempos[i + 1].time : midi.duration;
-            spans.emplace_back(60e6 / midi.tempos[i].microsecondsPerQuarter, std::max(0.0, end - start));
-            a.tempoCurve.emplace_back(start, spans.back().first);
+        // The map in force: Standard MIDI's 120 BPM until the first tempo
+        // event, and only the changes made while the music plays (a change
+        // after the last note lasts no time; one before it rules from 0).
+        std::vector<std::pair<double, double>> changes;   // (time s, quarter notes per minute)
+        for (const auto& t : midi.tempos) {
+            const double time = std::max(0.0, t.time);
+            const double qpm = 60e6 / t.microsecondsPerQuarter;
+            if (changes.empty() && time > 0.0) changes.emplace_back(0.0, 60e6 / kMidiDefaultMicrosecondsPerQuarter);
+            if (time > 0.0 && time >= midi.duration) break;
+            if (!changes.empty() && changes.back().first == time) {
+                changes.back().second = qpm;
+            } else {
+                changes.emplace_back(time, qpm);
+            }
+        }
+        std::vector<std::pair<double, double>> spans;   // (qpm, seconds)
+        for (std::size_t i = 0; i < changes.size(); ++i) {
+            const double end = i + 1 < changes.size() ? changes[i + 1].first : std::max(midi.duration, changes[i].first);
+            spans.emplace_back(changes[i].second, end - changes[i].first);
+            a.tempoCurve.emplace_back(changes[i].first, changes[i].second / beatQuarters(midi));
         }
         std::sort(spans.begin(), spans.end());
         double total = 0.0;
@@ -539,7 +553,7 @@ Analysis analyseMidi(const MidiFile& midi, const AnalysisOptions& options) {
         double qpm = spans.front().first;
         for (const auto& s : spans) {
             acc += s.second;
-            if (acc >= 0.5 * total) {
+            if (acc >= 0.5 * total && s.second > 0.0) {
                 qpm = s.first;
                 break;
             }

@@ -18,8 +18,7 @@ namespace swarmpaint::music {
 namespace {
 
 constexpr std::size_t kMaxFileBytes = std::size_t{256} << 20;
-constexpr double kDefaultMicrosecondsPerQuarter = 500000.0;   // 120 BPM
-constexpr std::uint32_t kDefaultTempo = 500000;                // microseconds per quarter, 120 BPM
+constexpr auto kDefaultTempo = static_cast<std::uint32_t>(kMidiDefaultMicrosecondsPerQuarter);   // microseconds per quarter
 constexpr std::uint32_t kMaxVlq = 0x0FFFFFFF;                 // largest 4-byte variable-length quantity
 constexpr std::uint32_t kMaxTempo = 0xFFFFFF;                 // microseconds per quarter, 3 bytes
 constexpr int kChannels = 16;
@@ -396,7 +395,7 @@ MidiFile Parser::parse() {
         }
     }
     std::vector<TempoChange> map;   // with 120 BPM from tick 0 when the file sets no tempo there
-    if (out.tempos.empty() || out.tempos.front().tick != 0) map.push_back({0.0, 0, kDefaultMicrosecondsPerQuarter});
+    if (out.tempos.empty() || out.tempos.front().tick != 0) map.push_back({0.0, 0, kMidiDefaultMicrosecondsPerQuarter});
     for (TempoChange& t : out.tempos) {
         if (tps > 0.0) {
             t.time = static_cast<double>(t.tick) / tps;

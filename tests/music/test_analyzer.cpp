@@ -109,6 +109,25 @@ TEST(Analyzer, MidiCadenceGivesChordsKeyAndFunctions) {
     EXPECT_TRUE(sawTonic);
 }
 
+// A MIDI file's tempo is Standard MIDI's 120 BPM until its first tempo
+// event, and a tempo event after the last note changes nothing that sounds.
+TEST(Analyzer, MidiTempoIsTheDefaultUntilTheFirstTempoEvent) {
+    MidiFile late = cadenceMidi();   // 24 s of chords, 2 s each (4 quarters at 120)
+    late.tempos = {{22.0, 88 * 480, 300000.0}};   // 200 BPM for the last 2 s
+    const Analysis a = analyseMidi(late);
+    EXPECT_DOUBLE_EQ(a.tempoBpm, 120.0);
+    ASSERT_EQ(a.tempoCurve.size(), 2u);
+    EXPECT_EQ(a.tempoCurve[0], std::make_pair(0.0, 120.0));
+    EXPECT_EQ(a.tempoCurve[1], std::make_pair(22.0, 200.0));
+
+    MidiFile after = cadenceMidi();
+    after.tempos = {{0.0, 0, 500000.0}, {30.0, 120 * 480, 100000.0}};   // 600 BPM, after the music
+    const Analysis b = analyseMidi(after);
+    EXPECT_DOUBLE_EQ(b.tempoBpm, 120.0);
+    ASSERT_EQ(b.tempoCurve.size(), 1u);
+    EXPECT_EQ(b.tempoCurve[0], std::make_pair(0.0, 120.0));
+}
+
 TEST(Analyzer, AudioCadenceGivesChordsAndKey) {
     const MidiFile m = cadenceMidi();
     const auto audio = synth(m);

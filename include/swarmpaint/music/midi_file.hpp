@@ -56,10 +56,13 @@ struct MidiNote {
 constexpr int kPercussionChannel = 9;
 inline bool isPercussion(const MidiNote& note) { return note.channel == kPercussionChannel; }
 
+// Standard MIDI's tempo until a file's first tempo event: 120 quarter notes a minute.
+inline constexpr double kMidiDefaultMicrosecondsPerQuarter = 500000.0;
+
 struct TempoChange {
     double time = 0.0;                       // seconds
     long long tick = 0;                      // ticks from the start of the piece
-    double microsecondsPerQuarter = 500000;  // 500000 = 120 BPM
+    double microsecondsPerQuarter = kMidiDefaultMicrosecondsPerQuarter;
 };
 
 struct TimeSignatureEvent {
