@@ -1,6 +1,7 @@
 // swarmpaint analyze: chords, keys, functions and tempo of an audio or MIDI file.
 #include "commands.hpp"
 
+#include "swarmpaint/app/music_run.hpp"
 #include "swarmpaint/app/progress.hpp"
 #include "swarmpaint/core/error.hpp"
 #include "swarmpaint/core/file.hpp"
@@ -117,7 +118,7 @@ int runAnalyze(const AnalyzeOptions& o) {
         if (looksLikeMidi(o.path)) throw InputError(o.path, "", "--stream reads audio; a MIDI file has its notes already");
         analysis = analyseStreaming(o, options);
     } else if (looksLikeMidi(o.path)) {
-        analysis = music::analyseMidi(music::readMidiFile(o.path), options);
+        analysis = music::analyseMidi(readMidiWithNotes(o.path), options);
     } else {
         ProgressBar bar("analysing", 1.0, !o.quiet);
         std::string truncation;

@@ -24,6 +24,12 @@ bool looksLikeMidi(const std::string& path) {
 
 bool isScenarioFile(const std::string& path) { return path.ends_with(".json"); }
 
+music::MidiFile readMidiWithNotes(const std::string& path) {
+    music::MidiFile midi = music::readMidiFile(path);
+    if (midi.notes.empty()) throw InputError(path, "", "the MIDI file has no notes");
+    return midi;
+}
+
 LoadedMusic loadMusic(const std::string& path, const MusicLoadOptions& options,
                       const std::function<void(double, const char*)>& progress) {
     requireInputFile(path);
@@ -38,8 +44,7 @@ LoadedMusic loadMusic(const std::string& path, const MusicLoadOptions& options,
         };
     };
     if (looksLikeMidi(path)) {
-        const music::MidiFile midi = music::readMidiFile(path);
-        if (midi.notes.empty()) throw InputError(path, "", "the MIDI file has no notes");
+        const music::MidiFile midi = readMidiWithNotes(path);
         if (options.viaAudio) {
             m.audio = music::synthesize(midi, {}, report("synthesising"));
             if (options.analyse) m.analysis = music::analyseAudio(m.audio, ao, report("analysing"));

@@ -206,6 +206,11 @@ TEST_P(CliAnalyzeBadFile, ExitsTwoWithOneLineAndWritesNothing) {
         swarmpaint::music::writeWav(file.string(), cMajor(44100.0, 1.0), 44100.0);
         const std::string full = slurp(file);
         std::ofstream(file, std::ios::binary | std::ios::trunc) << full.substr(0, what == "header-only" ? 44 : 12);
+    } else if (what == "midi-no-notes") {
+        // A valid Standard MIDI file: one track holding only its end.
+        const unsigned char bytes[] = {'M', 'T', 'h', 'd', 0, 0, 0, 6, 0, 0, 0, 1, 0x01, 0xE0,
+                                       'M', 'T', 'r', 'k', 0, 0, 0, 4, 0x00, 0xFF, 0x2F, 0x00};
+        std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(bytes), sizeof bytes);
     }
     const Result r = analyze(file.filename().string(), dir);
     EXPECT_EQ(r.code, 2) << r.err;
@@ -218,7 +223,8 @@ TEST_P(CliAnalyzeBadFile, ExitsTwoWithOneLineAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(Files, CliAnalyzeBadFile,
                          ::testing::Values(BadFile{"empty.wav", "empty"}, BadFile{"words.wav", "text"},
                                            BadFile{"garbage.mp3", "random"}, BadFile{"garbage.flac", "random"},
-                                           BadFile{"nodata.wav", "header-only"}, BadFile{"cut.wav", "riff-only"}),
+                                           BadFile{"nodata.wav", "header-only"}, BadFile{"cut.wav", "riff-only"},
+                                           BadFile{"silent.mid", "midi-no-notes"}),
                          [](const ::testing::TestParamInfo<BadFile>& p) {
                              std::string n = p.param.name;
                              for (char& ch : n) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';

@@ -6,6 +6,7 @@
 
 #include "swarmpaint/mapping/music_painter.hpp"
 #include "swarmpaint/music/analyzer.hpp"
+#include "swarmpaint/music/midi_file.hpp"
 #include "swarmpaint/sim/simulation.hpp"
 
 #include <functional>
@@ -35,6 +36,10 @@ struct MusicLoadOptions {
 // True for a scenario file (a name ending in .json); the app takes any other
 // file it is given to open for music.
 bool isScenarioFile(const std::string& path);
+
+// Reads a Standard MIDI file to be heard or analysed; one without a note is
+// refused (InputError), as an audio file without samples is.
+music::MidiFile readMidiWithNotes(const std::string& path);
 
 // Reads an audio or MIDI file (MIDI recognised by its MThd header) and
 // analyses it. progress(fraction, stage) for a bar. Throws InputError.
