@@ -459,6 +459,104 @@ MusicFeatures extractMidiFeatures(const MidiFile& midi) {
 
 namespace {
 
+// The onset envelope's largest value within 30 ms of time t (value k belongs
+// to the window ending at (k + 1) / rate s); 0 outside it.
+double onsetStrengthAt(std::span<const float> envelope, double rate, double t) {
+    const double centre = t * rate - 1.0;
+    const auto reach = std::max(1.0, 0.03 * rate);
+    const auto lo = static_cast<long>(std::floor(centre - reach)), hi = static_cast<long>(std::ceil(centre + reach));
+    double best = 0.0;
+    for (long k = std::max(0L, lo); k <= hi && k < static_cast<long>(envelope.size()); ++k)
+        best = std::max(best, static_cast<double>(envelope[static_cast<std::size_t>(k)]));
+    return best;
+}
+
+// Beats at another metrical level of the same pulse. ratio = the level's
+// tempo / the beats' tempo: 2 or 3 put beats between the given ones, 1/2,
+// 1/3 or 1/4 keep every second, third or fourth, 2/3 one in one and a half
+// (between two given beats). Of the phases that keep given beats (or half-way
+// points for 2/3), the one whose beats fall on the strongest onsets of
+// `envelope` (rate values per second; empty: the first beat's phase).
+std::vector<double> beatsAtLevel(const std::vector<double>& beats, double ratio, std::span<const float> envelope, double rate) {
+    if (beats.size() < 2 || !(ratio > 0.0) || std::abs(ratio - 1.0) < 1e-6) return beats;
+    const double step = 1.0 / ratio;   // given beats per beat of the level
+    const double last = static_cast<double>(beats.size() - 1);
+    auto timeAt = [&](double x) {
+        const auto i = std::min(static_cast<std::size_t>(x), beats.size() - 2);
+        const double f = x - static_cast<double>(i);
+        return beats[i] + f * (beats[i + 1] - beats[i]);
+    };
+    auto place = [&](double phase) {
+        std::vector<double> out;
+        for (long n = 0;; ++n) {
+            const double x = phase + static_cast<double>(n) * step;
+            if (x > last + 1e-9) break;
+            out.push_back(timeAt(std::min(x, last)));
+        }
+        return out;
+    };
+    const bool whole = std::abs(step - std::round(step)) < 0.01;
+    const double increment = whole ? 1.0 : 0.5;
+    std::vector<double> best = place(0.0);
+    if (step <= 1.0 || envelope.empty() || !(rate > 0.0)) return best;
+    double bestScore = -1.0;
+    for (double phase = 0.0; phase < step - 1e-9; phase += increment) {
+        std::vector<double> candidate = place(phase);
+        if (candidate.empty()) continue;
+        double sum = 0.0;
+        for (double t : candidate) sum += onsetStrengthAt(envelope, rate, t);
+        const double score = sum / static_cast<double>(candidate.size());
+        if (score > bestScore) {
+            bestScore = score;
+            best = std::move(candidate);
+        }
+    }
+    return best;
+}
+
+// Stretches [start, end) s in which every chroma frame is under `energy` for
+// at least minSeconds: the music is silent there (a long lead-in, the end of
+// a recording), not resting.
+std::vector<std::pair<double, double>> silentStretches(const std::vector<ChromaFrame>& frames, double energy, double minSeconds) {
+    std::vector<std::pair<double, double>> out;
+    std::size_t i = 0;
+    while (i < frames.size()) {
+        if (static_cast<double>(frames[i].energy) >= energy) {
+            ++i;
+            continue;
+        }
+        std::size_t j = i;
+        while (j < frames.size() && static_cast<double>(frames[j].energy) < energy) ++j;
+        const double hop = frames.size() > 1 ? frames[1].time - frames[0].time : 0.0;
+        const double start = i == 0 ? 0.0 : frames[i].time - 0.5 * hop;
+        const double end = j < frames.size() ? frames[j].time - 0.5 * hop : frames.back().time + 0.5 * hop;
+        if (end - start >= minSeconds) out.emplace_back(start, end);
+        i = j;
+    }
+    return out;
+}
+
+// True when time t lies in one of the stretches.
+bool within(const std::vector<std::pair<double, double>>& stretches, double t) {
+    return std::any_of(stretches.begin(), stretches.end(), [t](const auto& s) { return t >= s.first && t < s.second; });
+}
+
+// The silences of f longer than a rest (AnalysisOptions::restHoldSeconds).
+std::vector<std::pair<double, double>> silences(const MusicFeatures& f, const AnalysisOptions& o) {
+    return silentStretches(f.frames, o.chords.silenceEnergy, o.restHoldSeconds);
+}
+
+// The beats at the level chosen (beatsAtLevel), none in the `quiet`
+// stretches or past the end.
+std::vector<double> placeBeats(const std::vector<double>& beats, double ratio, const MusicFeatures& f,
+                               const std::vector<std::pair<double, double>>& quiet) {
+    std::vector<double> out;
+    for (double t : beatsAtLevel(beats, ratio, f.onsetEnvelope, f.onsetRate)) {
+        if (!within(quiet, t) && (!(f.duration > 0.0) || t <= f.duration)) out.push_back(t);
+    }
+    return out;
+}
+
 std::vector<double> onsetTrackedBeats(const MusicFeatures& f, const OnsetBeatConfig& config) {
     std::vector<std::pair<double, double>> onsets;
     onsets.reserve(f.onsetEnvelope.size());
@@ -495,6 +593,12 @@ Analysis analyseFeatures(const MusicFeatures& features, const AnalysisOptions& o
         const OnsetCount count = countOnsets(features.onsetEnvelope, features.onsetRate);
         density = count.clarity >= level.minOnsetClarity ? count.perSecond : 0.0;
     }
+    // Onsets per second of music: a long silence (a lead-in, a recording's
+    // tail) is not a slow surface rhythm.
+    const auto quiet = silences(features, options);
+    double silent = 0.0;
+    for (const auto& [from, to] : quiet) silent += to - from;
+    if (features.duration > silent) density *= features.duration / (features.duration - silent);
     double trackedBpm = tempo.bpm;
     bool threeTatums = false;
     if (level.ternaryChangeRatio > 0.0) {
@@ -505,7 +609,11 @@ Analysis analyseFeatures(const MusicFeatures& features, const AnalysisOptions& o
     }
     a.tempoBpm = chooseBeatLevel(trackedBpm, medianChordSeconds(a.segments), density, level, threeTatums);
     const double scale = tempo.bpm > 0.0 ? a.tempoBpm / tempo.bpm : 1.0;
-    for (const auto& [t, bpm] : tempo.curve) a.tempoCurve.emplace_back(t, bpm * scale);
+    // The curve and the beats at that level, and nothing in long silences.
+    for (const auto& [t, bpm] : tempo.curve) {
+        if (!within(quiet, t)) a.tempoCurve.emplace_back(t, bpm * scale);
+    }
+    a.beats = placeBeats(a.beats, scale, features, quiet);
     return a;
 }
 
@@ -560,6 +668,9 @@ Analysis analyseMidi(const MidiFile& midi, const AnalysisOptions& options) {
         }
         a.tempoBpm = qpm / beatQuarters(midi);
     }
+    // The map's quarters, as beats of the metre (dotted quarters in 6/8,
+    // from the first bar line).
+    a.beats = placeBeats(f.beats, 1.0 / beatQuarters(midi), f, silences(f, options));
     return a;
 }
 

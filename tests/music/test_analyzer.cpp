@@ -80,6 +80,15 @@ double agreement(const Analysis& a, F expected) {
     return static_cast<double>(right) / total;
 }
 
+// The tempo of a's beats: 60 / their median interval (0 with fewer than 2).
+double beatsBpm(const Analysis& a) {
+    std::vector<double> intervals;
+    for (std::size_t i = 1; i < a.beats.size(); ++i) intervals.push_back(a.beats[i] - a.beats[i - 1]);
+    if (intervals.empty()) return 0.0;
+    std::nth_element(intervals.begin(), intervals.begin() + static_cast<std::ptrdiff_t>(intervals.size() / 2), intervals.end());
+    return 60.0 / intervals[intervals.size() / 2];
+}
+
 // The chord of `a` at time t (N between segments).
 Chord chordAt(const Analysis& a, double t) {
     for (const auto& s : a.segments)
@@ -99,6 +108,7 @@ TEST(Analyzer, MidiCadenceGivesChordsKeyAndFunctions) {
     const Analysis a = analyseMidi(cadenceMidi());
     EXPECT_EQ(toString(a.globalKey), "C major");
     EXPECT_DOUBLE_EQ(a.tempoBpm, 120.0);
+    EXPECT_NEAR(beatsBpm(a), 120.0, 0.5);   // the beats are the tempo's
     EXPECT_GE(agreement(a, expectedChord), 0.85);
     bool sawSeventh = false, sawTonic = false;
     for (const auto& s : a.segments) {
@@ -150,6 +160,24 @@ MidiFile withRockBeat(MidiFile m) {
     }
     std::stable_sort(m.notes.begin(), m.notes.end(), [](const MidiNote& a, const MidiNote& b) { return a.start < b.start; });
     return m;
+}
+
+// A long silence before the music (a lead-in, a hidden track) holds no beats
+// and no tempo, and does not slow the tempo down: the surface rhythm is
+// counted per second of music. Tolerance: 4 % (the scorer's Acc1).
+TEST(Analyzer, ALongSilenceHasNoBeats) {
+    const std::vector<float> music = synth(cadenceMidi());
+    const double lead = 30.0;   // s
+    std::vector<float> audio(static_cast<std::size_t>(lead * kAnalysisRate), 0.0f);
+    audio.insert(audio.end(), music.begin(), music.end());
+    const Analysis alone = analyseAudio(music), late = analyseAudio(audio);
+    ASSERT_GT(alone.tempoBpm, 0.0);
+    EXPECT_NEAR(late.tempoBpm / alone.tempoBpm, 1.0, 0.04) << late.tempoBpm << " against " << alone.tempoBpm;
+    ASSERT_FALSE(late.beats.empty());
+    EXPECT_GE(late.beats.front(), lead - 0.25);
+    EXPECT_LE(late.beats.back(), late.duration);
+    for (const auto& [t, bpm] : late.tempoCurve) EXPECT_GE(t, lead - 0.25) << "a tempo at " << t << " s, in the silence";
+    EXPECT_NEAR(beatsBpm(late) / late.tempoBpm, 1.0, 0.04);
 }
 
 TEST(Analyzer, DrumsAreRhythmNotHarmony) {
@@ -621,6 +649,12 @@ TEST(BeatLevel, A68TrackedInQuartersReportsItsDottedQuarter) {
     const Analysis a = analyseFeatures(f, o);
     const double q = a.tempoBpm / 100.0;
     EXPECT_TRUE(std::abs(q - 1.0) < 0.02 || std::abs(q - 0.5) < 0.01 || std::abs(q - 2.0) < 0.04) << a.tempoBpm;
+    // The beats reported are those of that level (one in one and a half of
+    // the tracked quarters for the dotted quarter), within the piece.
+    EXPECT_NEAR(beatsBpm(a) / a.tempoBpm, 1.0, 0.01) << beatsBpm(a) << " against " << a.tempoBpm;
+    ASSERT_FALSE(a.beats.empty());
+    EXPECT_GE(a.beats.front(), 0.0);
+    EXPECT_LE(a.beats.back(), f.duration);
     o.beatLevel.ternaryChangeRatio = 0.0;
     const double plain = analyseFeatures(f, o).tempoBpm;
     EXPECT_NEAR(std::remainder(std::log2(plain / 150.0), 1.0), 0.0, 1e-6) << plain;   // 150 x 2^k
