@@ -8,6 +8,7 @@
 #include "swarmpaint/core/file.hpp"
 #include "swarmpaint/mapping/palette.hpp"
 #include "swarmpaint/music/audio.hpp"
+#include "swarmpaint/music/synth.hpp"
 #include "swarmpaint/sim/assets.hpp"
 #include "swarmpaint/sim/trace.hpp"
 
@@ -282,11 +283,17 @@ int runSynth(const SynthCommandOptions& o) {
     if (!looksLikeMidi(o.midiPath)) {
         throw InputError(o.midiPath, "", "not a MIDI file (no MThd header)");
     }
+    const music::MidiFile midi = readMidiWithNotes(o.midiPath);
+    // Refused before hours of synthesis and gigabytes of memory, not after.
+    const double longest = music::maxWavSeconds(music::kAnalysisRate);
+    if (midi.duration > longest) {
+        char text[160];
+        std::snprintf(text, sizeof text, "lasts %.1f h; a WAV file holds at most %.1f h of 16-bit mono audio at %.0f Hz",
+                      midi.duration / 3600.0, longest / 3600.0, music::kAnalysisRate);
+        throw InputError(o.midiPath, "", text);
+    }
     ProgressBar bar("synthesising", 1.0, !o.quiet);
-    const std::vector<float> audio =
-        loadMusic(o.midiPath, {.viaAudio = true, .keepAudio = true, .analyse = false},
-                  [&](double f, const char*) { bar.update(f); })
-            .audio;
+    const std::vector<float> audio = music::synthesize(midi, {}, [&](double f) { bar.update(f); });
     bar.finish();
     music::writeWav(o.out, audio, music::kAnalysisRate);
     std::fprintf(reportStream(), "wrote %s (%.1f s, mono, %.0f Hz)\n", std::filesystem::absolute(o.out).c_str(),

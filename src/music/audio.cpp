@@ -705,6 +705,12 @@ void writeWav(const std::string& path, std::span<const float> mono, double rate,
     writeWav(path, mono, 1, rate, format);
 }
 
+double maxWavSeconds(double rate, WavSampleFormat format) {
+    const bool isFloat = format == WavSampleFormat::Float32;
+    const double header = 4 + (8 + (isFloat ? 18 : 16)) + (isFloat ? 12 : 0) + 8;   // bytes before the samples
+    return (static_cast<double>(0xFFFFFFFFu) - header) / (isFloat ? 4.0 : 2.0) / rate;
+}
+
 void writeWav(const std::string& path, std::span<const float> interleaved, int channels, double rate, WavSampleFormat format) {
     if (channels < 1 || channels > 65535) {
         throw InputError(path, "", "cannot write WAV file: " + std::to_string(channels) + " channels, expected 1..65535");

@@ -334,6 +334,23 @@ TEST(CliRender, SynthWritesTheMidiAsAudio) {
     EXPECT_NEAR(peak, 0.8f, 0.01f);
 }
 
+// A piece longer than a WAV file can hold (13.5 h of 16-bit mono at
+// 44.1 kHz) is refused at once, not after hours of synthesis in gigabytes of
+// memory.
+TEST(CliRender, SynthRefusesAPieceTooLongForAWavAtOnce) {
+    const auto dir = swarmpaint::testing::scratchDir("cli-synth-long");
+    swarmpaint::music::MidiFile m;
+    m.tempos.push_back({0.0, 0, 500000.0});
+    m.notes.push_back({0.0, 20 * 3600.0, 60, 80, 0, 0});   // one C held for 20 h
+    m.duration = 20 * 3600.0;
+    swarmpaint::music::writeMidiFile((dir / "long.mid").string(), m);
+    const Result r = run("synth long.mid --out long.wav --quiet", dir);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("long.mid: lasts 20.0 h; a WAV file holds at most 13.5 h"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "long.wav"));
+}
+
 TEST(CliRender, BadInputIsOneLineAndExitTwoWithNothingWritten) {
     const auto dir = swarmpaint::testing::scratchDir("cli-render-bad");
     writeProgression(dir / "prog.mid", 3.0);

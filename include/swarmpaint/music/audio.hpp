@@ -119,6 +119,11 @@ enum class WavSampleFormat {
     Float32,   // 32-bit IEEE float (format tag 3, with a fact chunk)
 };
 
+// The longest mono audio a WAV file holds at `rate` Hz (> 0) in `format`, in
+// seconds: its sizes are 32-bit, so 4 GiB of samples (13.5 h of 16-bit
+// audio at 44.1 kHz).
+double maxWavSeconds(double rate, WavSampleFormat format = WavSampleFormat::Pcm16);
+
 // Writes a mono WAV file at `rate` Hz (a whole number, 1..2^32-1), atomically:
 // written to `path`.tmp-PID-N beside it, then renamed into place. Throws
 // InputError naming the path on failure or when the data does not fit a WAV
