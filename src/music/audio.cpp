@@ -206,9 +206,12 @@ std::uint32_t le32(const unsigned char* p) {
 // chunk's byte rate), whatever the file holds: aubio reports the length of
 // what is there for PCM, so a file cut short is only seen here. 0 for other
 // formats, damaged headers and the "unknown length" sizes streaming writers
-// leave (0 and 0xFFFFFFFF). `isWav`: the file starts as a RIFF WAVE does.
-double checkWavHeader(int fd, const std::string& path, bool& isWav) {
+// leave (0 and 0xFFFFFFFF). `isWav`: the file starts as a RIFF WAVE does;
+// `formatTag`: its fmt chunk's (1 PCM, 3 float, 0xFFFE extensible, 2 and
+// 0x11 ADPCM ...; 0 when there is none).
+double checkWavHeader(int fd, const std::string& path, bool& isWav, unsigned& formatTag) {
     unsigned char riff[12];
+    formatTag = 0;
     isWav = readAt(fd, riff, sizeof riff, 0) && std::memcmp(riff, "RIFF", 4) == 0 && std::memcmp(riff + 8, "WAVE", 4) == 0;
     if (!isWav) return 0.0;
     std::uint32_t bytesPerSecond = 0;
@@ -221,6 +224,7 @@ double checkWavHeader(int fd, const std::string& path, bool& isWav) {
             // Format tag (2 bytes), channels (2), sample rate (4), byte rate (4).
             unsigned char fmt[12];
             if (size < 16 || !readAt(fd, fmt, sizeof fmt, pos + 8)) return 0.0;
+            formatTag = unsigned{fmt[0]} | unsigned{fmt[1]} << 8;
             const unsigned channels = unsigned{fmt[2]} | unsigned{fmt[3]} << 8;
             if (channels == 0) throw InputError(path, "", "WAV header gives 0 channels");
             if (le32(fmt + 4) == 0) throw InputError(path, "", "WAV header gives a sample rate of 0 Hz");
@@ -237,7 +241,13 @@ double checkWavHeader(int fd, const std::string& path, bool& isWav) {
 // What the file system says before aubio tries: a missing or unreadable file,
 // a directory, an empty file; and a WAV header aubio would mishandle.
 // Returns what checkWavHeader does (0 when it does not apply); `otherFormat`:
-// a regular file that is no RIFF WAVE (a pipe is read once, by one decoder).
+// a regular file that is no plain RIFF WAVE (a pipe is read once, by one
+// decoder). A WAV of compressed samples (ADPCM, GSM, A-law ...) counts as
+// another format: aubio's libav source fails on every packet of an ADPCM WAV
+// (about 20 ms of a 74 s piece came through), libsndfile reads it whole.
+// WavPack is refused: libsndfile cannot read it, and libav's packets are
+// larger than aubio 0.4.9's buffer, so a quarter to two thirds of the music
+// would be lost.
 double checkReadable(const std::string& path, bool& otherFormat) {
     otherFormat = false;
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);   // a FIFO must not block here
@@ -251,9 +261,16 @@ double checkReadable(const std::string& path, bool& otherFormat) {
     if (S_ISDIR(st.st_mode)) throw InputError(path, "", "cannot open audio file: it is a directory");
     if (S_ISREG(st.st_mode) && st.st_size == 0) throw InputError(path, "", "audio file is empty");
     if (!S_ISREG(st.st_mode)) return 0.0;
+    unsigned char magic[4];
+    if (readAt(fd, magic, sizeof magic, 0) && std::memcmp(magic, "wvpk", 4) == 0) {
+        throw InputError(path, "", "WavPack cannot be read whole here (the decoder drops part of every block); "
+                                   "convert it to FLAC or WAV first");
+    }
     bool isWav = false;
-    const double wavSeconds = checkWavHeader(fd, path, isWav);
-    otherFormat = !isWav;
+    unsigned formatTag = 0;
+    const double wavSeconds = checkWavHeader(fd, path, isWav, formatTag);
+    constexpr unsigned kPcm = 1, kFloat = 3, kExtensible = 0xFFFE;
+    otherFormat = !isWav || (formatTag != kPcm && formatTag != kFloat && formatTag != kExtensible);
     return wavSeconds;
 }
 
@@ -518,11 +535,18 @@ struct AudioFileReader::Impl {
 
     void pullBlock();
     std::size_t nonFinite = 0;   // NaN or infinite samples read as 0 (over all channels)
+    std::size_t decodeErrors = 0;   // blocks whose decoding the decoder reported an error in
 };
 
 void AudioFileReader::Impl::pullBlock() {
     uint_t got = 0;
-    source.read(block.get(), &got);
+    {
+        // A damaged packet makes aubio print a line per packet: counted for
+        // the note instead (a bad ADPCM WAV gave 403 lines).
+        const CaptureAubioErrors capture;
+        source.read(block.get(), &got);
+        if (!capture.text().empty()) ++decodeErrors;
+    }
     got = std::min(got, kSourceHop);
     const auto channels = static_cast<std::size_t>(info.channels);
     const float scale = 1.0f / static_cast<float>(channels);
@@ -624,9 +648,15 @@ std::string AudioFileReader::truncationNote() const {
     const double announced = d.announcedSeconds;                           // s
     if (announced - got > std::max(1.0, 0.05 * announced)) {
         char text[160];
-        std::snprintf(text, sizeof text, ": ends after %.1f s of the %.1f s its header announces (cut short?); using the %.1f s there",
+        std::snprintf(text, sizeof text,
+                      ": decoding stops after %.1f s of the %.1f s its header announces (the file is cut short or damaged); "
+                      "using the %.1f s there",
                       got, announced, got);
         note = d.info.path + text;
+    }
+    if (d.decodeErrors > 0) {
+        note += note.empty() ? d.info.path + ": " : "; ";
+        note += "the decoder reported errors in " + std::to_string(d.decodeErrors) + (d.decodeErrors == 1 ? " block" : " blocks");
     }
     if (d.nonFinite > 0) {
         note += note.empty() ? d.info.path + ": " : "; ";

@@ -147,6 +147,97 @@ void writeFloatWav(const fs::path& path, const std::vector<float>& samples, std:
     std::ofstream(path, std::ios::binary) << out;
 }
 
+// An IMA ADPCM WAV (format 0x11, 4 bits a sample, blocks of 1017 samples),
+// encoded here: the common compressed WAV of voice recorders and games.
+void writeImaAdpcmWav(const fs::path& path, const std::vector<float>& samples, std::uint32_t rate) {
+    static const int steps[89] = {7, 8, 9, 10, 11, 12, 13, 14, 16, 17, 19, 21, 23, 25, 28, 31, 34, 37, 41, 45, 50, 55, 60,
+                                  66, 73, 80, 88, 97, 107, 118, 130, 143, 157, 173, 190, 209, 230, 253, 279, 307, 337, 371,
+                                  408, 449, 494, 544, 598, 658, 724, 796, 876, 963, 1060, 1166, 1282, 1411, 1552, 1707,
+                                  1878, 2066, 2272, 2499, 2749, 3024, 3327, 3660, 4026, 4428, 4871, 5358, 5894, 6484, 7132,
+                                  7845, 8630, 9493, 10442, 11487, 12635, 13899, 15289, 16818, 18500, 20350, 22385, 24623,
+                                  27086, 29794, 32767};
+    static const int indexShift[8] = {-1, -1, -1, -1, 2, 4, 6, 8};
+    constexpr std::uint32_t blockAlign = 512, perBlock = (blockAlign - 4) * 2 + 1;
+    std::string data;
+    auto pcm = [&](std::size_t i) {
+        const float v = i < samples.size() ? samples[i] : 0.0f;
+        return static_cast<int>(std::lround(std::clamp(v, -1.0f, 1.0f) * 32767.0f));
+    };
+    int index = 0;
+    for (std::size_t first = 0; first < samples.size(); first += perBlock) {
+        int predictor = pcm(first);
+        data.push_back(static_cast<char>(predictor & 0xFF));
+        data.push_back(static_cast<char>((predictor >> 8) & 0xFF));
+        data.push_back(static_cast<char>(index));
+        data.push_back('\0');
+        std::uint8_t pending = 0;
+        for (std::uint32_t k = 1; k < perBlock; ++k) {
+            int diff = pcm(first + k) - predictor, code = 0, step = steps[index];
+            if (diff < 0) { code = 8; diff = -diff; }
+            int delta = step >> 3;
+            if (diff >= step) { code |= 4; diff -= step; delta += step; }
+            step >>= 1;
+            if (diff >= step) { code |= 2; diff -= step; delta += step; }
+            step >>= 1;
+            if (diff >= step) { code |= 1; delta += step; }
+            predictor = std::clamp(predictor + ((code & 8) ? -delta : delta), -32768, 32767);
+            index = std::clamp(index + indexShift[code & 7], 0, 88);
+            if (k % 2 == 1) {
+                pending = static_cast<std::uint8_t>(code);
+            } else {
+                data.push_back(static_cast<char>(pending | code << 4));
+            }
+        }
+    }
+    std::string out;
+    auto u32 = [&](std::uint32_t v) { for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xFF)); };
+    auto u16 = [&](std::uint32_t v) { for (int i = 0; i < 2; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xFF)); };
+    const auto blocks = static_cast<std::uint32_t>(data.size() / blockAlign);
+    out += "RIFF";
+    u32(4 + 28 + 12 + 8 + static_cast<std::uint32_t>(data.size()));
+    out += "WAVEfmt ";
+    u32(20);
+    u16(0x11);
+    u16(1);
+    u32(rate);
+    u32(rate * blockAlign / perBlock);
+    u16(blockAlign);
+    u16(4);
+    u16(2);
+    u16(perBlock);
+    out += "fact";
+    u32(4);
+    u32(blocks * perBlock);
+    out += "data";
+    u32(static_cast<std::uint32_t>(data.size()));
+    std::ofstream(path, std::ios::binary) << out << data;
+}
+
+// A compressed WAV is read whole (aubio's libav source failed on every
+// packet of an ADPCM WAV and let 20 ms of 74 s through, with a line of
+// errors per packet). Tolerance: the length within 0.1 s (the last block is
+// padded), 70 % of the time C:maj as for plain WAVs.
+TEST(CliAnalyzeInput, AnAdpcmWavIsReadWhole) {
+    const auto dir = freshDir();
+    writeImaAdpcmWav(dir / "voice.wav", cMajor(44100.0, 6.0), 44100);
+    const Result r = analyze("voice.wav", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    EXPECT_NEAR(nlohmann::json::parse(slurp(dir / "out.json"))["duration_s"].get<double>(), 6.0, 0.1);
+    EXPECT_GE(shareOf(dir / "out.lab", "C:maj").first, 0.7) << slurp(dir / "out.lab");
+}
+
+// WavPack would lose part of every block in the decoder: refused, saying so.
+TEST(CliAnalyzeInput, WavPackIsRefusedWithAReason) {
+    const auto dir = freshDir();
+    std::ofstream(dir / "take.wv", std::ios::binary) << "wvpk" << std::string(4000, '\x01');
+    const Result r = analyze("take.wv", dir);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("take.wv: WavPack cannot be read whole here"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out.json"));
+}
+
 // A float file with NaN and infinite samples in it (a broken export): they are
 // silence, the rest is read, and a warning says how many there were.
 TEST(CliAnalyzeInput, NanAndInfiniteSamplesAreSilenceWithAWarning) {
@@ -241,11 +332,11 @@ TEST(CliAnalyzeInput, WavCutInItsSamplesIsReadUpToTheCut) {
     if (r.code == 0) {
         EXPECT_NEAR(shareOf(dir / "out.lab", "C:maj").second, 2.0, 0.2);
         // ... and says so, in one line naming the file.
-        EXPECT_NE(r.err.find("warning: half.wav: ends after 2.0 s of the 4.0 s"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("warning: half.wav: decoding stops after 2.0 s of the 4.0 s"), std::string::npos) << r.err;
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
         const Result streamed = swarmpaint::testing::runCommand("'" SWARMPAINT_EXE "' analyze half.wav --stream --quiet", dir);
         EXPECT_EQ(streamed.code, 0) << streamed.err;
-        EXPECT_NE(streamed.err.find("warning: half.wav: ends after 2.0 s"), std::string::npos) << streamed.err;
+        EXPECT_NE(streamed.err.find("warning: half.wav: decoding stops after 2.0 s"), std::string::npos) << streamed.err;
     } else {
         EXPECT_EQ(r.code, 2);
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
