@@ -198,7 +198,8 @@ TEST(OnsetBeats, PerformanceMidiGetsItsTempoFromTheOnsets) {
     // Notes at 84 BPM (with jitter) in a file whose map says 120 BPM.
     const Analysis a = analyseMidi(notesAt(pattern(84.0, 60.0, 0.01, 0.0, 5)));
     EXPECT_TRUE(relatedLevel(a.tempoBpm, 84.0)) << a.tempoBpm;
-    EXPECT_GT(a.beats.size(), 40u);
+    // Beats at that tempo over the minute (the tracked level's, resampled).
+    EXPECT_NEAR(static_cast<double>(a.beats.size()), a.tempoBpm, 0.1 * a.tempoBpm) << a.tempoBpm << " BPM";
 }
 
 }  // namespace
