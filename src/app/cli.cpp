@@ -17,6 +17,8 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
+#include <string>
 #include <tuple>
 
 namespace swarmpaint::app {
@@ -68,18 +70,23 @@ or a Standard MIDI file.
 
 Options:
   --lab FILE       chord segments as 'start end label' lines (seconds)
-  --json FILE      everything: key, tempo_bpm, tempo_curve, beats, local_keys,
-                   segments [{start, end, chord, key, function, confidence}];
-                   the keys are null where no chord was heard at all
-                   (silence, noise, drums alone), tempo_bpm 0 with no beat
+  --json FILE      everything: key, tempo_bpm, tempo_curve, beats (at the
+                   tempo's level; none in silences longer than 4 s),
+                   local_keys, segments [{start, end, chord, key, function,
+                   confidence}]; the keys are null where no chord was heard
+                   at all (silence, noise, drums alone), tempo_bpm 0 with
+                   no beat
   --online         decode chords causally (as for live music)
   --stream         audio through the streaming analyser, block by block, as
-                   live input arrives (16 s windows, decided 0.5 s behind);
-                   its key and tempo are the last window's
+                   live input arrives (16 s windows, decided 0.5 s behind):
+                   beats and local keys as they were decided, tempo_curve
+                   the tempo each update heard, tempo_bpm their median, key
+                   the last window's
   --lag SECONDS    the online or streaming decoder's delay (default 0.5)
   --quiet          no progress bar
+  --               what follows is the FILE, even if it starts with '-'
 Without --lab or --json the segments are printed (stdout), the summary
-goes to stderr.
+goes to stderr. Both outputs are written, or neither.
 )";
 
 const char* const kRenderUsage = R"(Usage: swarmpaint render MUSIC [options]
@@ -269,15 +276,30 @@ private:
 // A command's arguments, walked once: --help / -h prints `usage` and returns
 // false (the command then exits 0); `take` handles the option `w` stands on
 // and returns false for one it does not know, which is an error naming the
-// command; everything else is positional.
+// command; everything else is positional, and so is everything after "--"
+// (a file named -x.wav). An option given twice is an error: which of the two
+// was meant cannot be told.
 bool walkArguments(const std::vector<std::string>& args, const std::string& command, const char* usage,
                    std::vector<std::string>& positional, const std::function<bool(ArgWalker&)>& take) {
     ArgWalker w(args, command);
+    bool onlyPositional = false;
+    std::set<std::string> seen;
     while (w.next()) {
         const std::string& arg = w.arg();
+        if (onlyPositional) {
+            positional.push_back(arg);
+            continue;
+        }
+        if (arg == "--") {
+            onlyPositional = true;
+            continue;
+        }
         if (arg == "--help" || arg == "-h") {
             std::fputs(usage, stdout);
             return false;
+        }
+        if (w.isOption() && !seen.insert(arg).second) {
+            usageError(arg + ": given twice (see 'swarmpaint help " + command + "')");
         }
         if (take(w)) continue;
         if (w.isOption()) w.unknown();
