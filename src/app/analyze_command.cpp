@@ -13,10 +13,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 
 namespace swarmpaint::app {
 namespace {
@@ -51,9 +53,10 @@ nlohmann::json toJson(const music::Analysis& a) {
     return j;
 }
 
-// Writes beside the target and renames: never a half-written file (a
-// device or pipe is written in place, see outputPlace).
-void writeTextAtomically(const std::string& path, const std::string& text) {
+// Written beside the target (a device or pipe in place, see outputPlace),
+// then moved into place by commitText: a run whose second output fails leaves
+// neither, not a half-written file or one output of two.
+OutputPlace writeTextBeside(const std::string& path, const std::string& text) {
     const OutputPlace place = outputPlace(path);
     std::FILE* out = openOutputFile(place);
     if (!out) {
@@ -66,11 +69,14 @@ void writeTextAtomically(const std::string& path, const std::string& text) {
         discardOutput(place);
         throw InputError(path, "", "error while writing (disk full?)");
     }
-    if (const int error = commitOutput(place)) {
-        throw InputError(path, "", std::string("cannot move the file into place: ") + std::strerror(error));
-    }
+    return place;
 }
 
+void commitText(const OutputPlace& place) {
+    if (const int error = commitOutput(place)) {
+        throw InputError(place.target, "", std::string("cannot move the file into place: ") + std::strerror(error));
+    }
+}
 
 // The file through the streaming analyser in 4096-sample blocks, as live
 // input would arrive: the decided segments, the last window's key and tempo.
@@ -96,7 +102,24 @@ music::Analysis analyseStreaming(const AnalyzeOptions& o, const music::AnalysisO
     a.duration = analyzer.state().time;
     if (a.duration <= 0.0) throw InputError(o.path, "", "holds no audio samples");
     a.globalKey = analyzer.state().key;
-    a.tempoBpm = analyzer.state().tempoBpm;
+    // The stream's tempo: the median of the tempi its updates heard (the
+    // last window alone may be a closing ritardando).
+    a.tempoCurve = analyzer.tempoHistory();
+    if (!a.tempoCurve.empty()) {
+        std::vector<double> tempi;
+        for (const auto& point : a.tempoCurve) tempi.push_back(point.second);
+        std::nth_element(tempi.begin(), tempi.begin() + static_cast<std::ptrdiff_t>(tempi.size() / 2), tempi.end());
+        a.tempoBpm = tempi[tempi.size() / 2];
+    }
+    a.beats = analyzer.decidedBeats();
+    // The local keys: the decided segments' keys, run by run.
+    for (const auto& s : a.segments) {
+        if (!a.localKeys.empty() && a.localKeys.back().key == s.key) {
+            a.localKeys.back().end = s.end;
+        } else {
+            a.localKeys.push_back({s.start, s.end, s.key});
+        }
+    }
     return a;
 }
 
@@ -130,8 +153,16 @@ int runAnalyze(const AnalyzeOptions& o) {
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-    if (o.lab) writeTextAtomically(*o.lab, music::toLab(analysis));
-    if (o.json) writeTextAtomically(*o.json, toJson(analysis).dump(1) + "\n");
+    std::optional<OutputPlace> lab, json;
+    if (o.lab) lab = writeTextBeside(*o.lab, music::toLab(analysis));
+    try {
+        if (o.json) json = writeTextBeside(*o.json, toJson(analysis).dump(1) + "\n");
+    } catch (...) {
+        if (lab) discardOutput(*lab);
+        throw;
+    }
+    if (lab) commitText(*lab);
+    if (json) commitText(*json);
     // With no --lab or --json the chords go to stdout, to be piped or saved,
     // and the summary to stderr, so the two do not mix.
     const bool labToStdout = !o.lab && !o.json;

@@ -82,8 +82,32 @@ void StreamingAnalyzer::update(bool final) {
     const Analysis a = analyseAudio(m_window, options);
     ++m_state.updates;
     m_state.key = a.globalKey;
-    if (a.tempoBpm > 0.0) m_state.tempoBpm = a.tempoBpm;
+    if (a.tempoBpm > 0.0) {
+        m_state.tempoBpm = holdLevel(a.tempoBpm);
+        m_tempoHistory.emplace_back(now, m_state.tempoBpm);
+    }
     const double horizon = final ? now : now - m_config.lagSeconds;
+    // The window's beats up to the horizon, after those decided before, at
+    // the level held: a beat closer than 3/4 of the held period to the last
+    // one is that beat heard again or a subdivision of it; a gap of two to
+    // four periods is filled evenly (a window at half the held level).
+    const double period = m_state.tempoBpm > 0.0 ? 60.0 / m_state.tempoBpm : 0.0;   // s
+    for (double b : a.beats) {
+        const double t = b + offset;
+        if (t > horizon) break;
+        if (m_beats.empty()) {
+            m_beats.push_back(t);
+            continue;
+        }
+        const double gap = t - m_beats.back();
+        if (gap < std::max(0.05, 0.75 * period)) continue;
+        if (period > 0.0 && gap > 1.5 * period && gap < 4.5 * period) {
+            const double n = std::round(gap / period);
+            const double from = m_beats.back();
+            for (double k = 1.0; k < n; k += 1.0) m_beats.push_back(from + k * gap / n);
+        }
+        m_beats.push_back(t);
+    }
     for (AnalysedSegment s : a.segments) {
         s.start += offset;
         s.end = std::min(s.end + offset, horizon);
@@ -91,6 +115,35 @@ void StreamingAnalyzer::update(bool final) {
         // was decided by an earlier window): decide keeps only what is new.
         decide(std::move(s));
     }
+}
+
+// Each window chooses its own metrical level, and in a 16 s window the
+// evidence for it can tip: a prelude analysed whole at 66 BPM came out at 132
+// in a third of its windows, which would halve and double the painting's L
+// from one second to the next. A tempo that is the one held so far at
+// another level (x2, x3, x1/2, x1/3, x3/2, x2/3, within 6 %) is read at the
+// level held, until kLevelSwitchUpdates updates in a row have heard the
+// other one.
+double StreamingAnalyzer::holdLevel(double bpm) {
+    constexpr int kLevelSwitchUpdates = 10;
+    constexpr double kSameTempo = 0.06;
+    const double held = m_state.tempoBpm;
+    if (!(held > 0.0)) return bpm;
+    if (std::abs(bpm / held - 1.0) < kSameTempo) {
+        m_otherLevelUpdates = 0;
+        return bpm;
+    }
+    for (double f : {2.0, 0.5, 3.0, 1.0 / 3.0, 1.5, 2.0 / 3.0}) {
+        if (std::abs(bpm / (held * f) - 1.0) < kSameTempo) {
+            if (++m_otherLevelUpdates >= kLevelSwitchUpdates) {
+                m_otherLevelUpdates = 0;
+                return bpm;
+            }
+            return bpm / f;
+        }
+    }
+    m_otherLevelUpdates = 0;   // a tempo of its own: the music changed
+    return bpm;
 }
 
 std::vector<AnalysedSegment> StreamingAnalyzer::takeNew() {

@@ -13,6 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -200,7 +201,9 @@ INSTANTIATE_TEST_SUITE_P(
                       BadRun{"analyze", "missing FILE"},
                       BadRun{"analyze SCEN --lag -1", "--lag: must be between 0 and 10"},
                       BadRun{"analyze SCEN --lag 0.3", "--lag: sets the delay of --online or --stream"},
-                      BadRun{"analyze SCEN --online --stream", "give one"}),
+                      BadRun{"analyze SCEN --online --stream", "give one"},
+                      BadRun{"analyze SCEN --lab a.lab --lab b.lab", "--lab: given twice"},
+                      BadRun{"simulate SCEN --seconds 1 --seconds=2", "--seconds: given twice"}),
     [](const ::testing::TestParamInfo<BadRun>& param) {
         std::string n = std::to_string(param.index) + "_" + param.param.args;
         for (char& ch : n) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
@@ -516,14 +519,51 @@ TEST(CliRender, AnalyzeStreamsAudioBlockByBlock) {
     const auto dir = swarmpaint::testing::scratchDir("cli-stream");
     writeProgression(dir / "prog.mid", 12.0);
     ASSERT_EQ(run("synth prog.mid --out prog.wav --quiet", dir).code, 0);
-    const Result r = run("analyze prog.wav --stream --lab s.lab --quiet", dir);
+    const Result r = run("analyze prog.wav --stream --lab s.lab --json s.json --quiet", dir);
     ASSERT_EQ(r.code, 0) << r.err;
     const std::string lab = slurp(dir / "s.lab");
     EXPECT_NE(lab.find("C:maj"), std::string::npos) << lab;
     EXPECT_NE(lab.find("G:7"), std::string::npos) << lab;
+    // The JSON holds what the offline analysis's does: beats decided as the
+    // stream went (increasing, at the tempo reported within 10 %), the
+    // tempo each update heard, and the keys of the decided chords.
+    const auto j = nlohmann::json::parse(slurp(dir / "s.json"));
+    const double tempo = j["tempo_bpm"].get<double>();
+    ASSERT_GT(tempo, 0.0);
+    const auto beats = j["beats"].get<std::vector<double>>();
+    ASSERT_GT(beats.size(), 8u);
+    std::vector<double> intervals;
+    for (std::size_t i = 1; i < beats.size(); ++i) intervals.push_back(beats[i] - beats[i - 1]);
+    EXPECT_GT(*std::min_element(intervals.begin(), intervals.end()), 0.0);
+    std::sort(intervals.begin(), intervals.end());
+    EXPECT_NEAR(60.0 / intervals[intervals.size() / 2] / tempo, 1.0, 0.1) << tempo;
+    EXPECT_LE(beats.back(), j["duration_s"].get<double>());
+    EXPECT_FALSE(j["tempo_curve"].empty());
+    ASSERT_FALSE(j["local_keys"].empty());
+    EXPECT_EQ(j["local_keys"][0]["key"], "C major");
+    EXPECT_DOUBLE_EQ(j["local_keys"][0]["start"].get<double>(), 0.0);
     const Result midi = run("analyze prog.mid --stream --quiet", dir);
     EXPECT_EQ(midi.code, 2);
     EXPECT_NE(midi.err.find("--stream reads audio"), std::string::npos) << midi.err;
+}
+
+// After "--" every argument is a file, so a file whose name starts with a
+// dash can be given; and a run whose second output cannot be written leaves
+// neither (the README: nothing half-done is left behind).
+TEST(CliRender, AnalyzeTakesDashedNamesAndLeavesNoOutputOfTwo) {
+    const auto dir = swarmpaint::testing::scratchDir("cli-dashes");
+    writeProgression(dir / "-prog.mid", 6.0);
+    const Result r = run("analyze --lab d.lab --quiet -- -prog.mid", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(slurp(dir / "d.lab").find("C:maj"), std::string::npos);
+    if (fs::exists("/dev/full")) {
+        const Result full = run("analyze --lab good.lab --json /dev/full --quiet -- -prog.mid", dir);
+        EXPECT_EQ(full.code, 2) << full.err;
+        EXPECT_NE(full.err.find("/dev/full"), std::string::npos) << full.err;
+        EXPECT_FALSE(fs::exists(dir / "good.lab"));
+        for (const auto& entry : fs::directory_iterator(dir))
+            EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
+    }
 }
 
 TEST(CliRender, HelpNamesEveryOption) {

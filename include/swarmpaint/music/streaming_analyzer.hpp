@@ -19,6 +19,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace swarmpaint::music {
@@ -57,6 +58,11 @@ public:
     // mapping's MusicPainter::appendSegment).
     std::vector<AnalysedSegment> takeNew();
     const LiveMusicState& state() const { return m_state; }
+    // Beats decided so far (s from the stream's start, increasing): each
+    // window's beats up to its decision horizon, after the last one decided.
+    const std::vector<double>& decidedBeats() const { return m_beats; }
+    // (s of audio heard, BPM) after each update whose window had a beat.
+    const std::vector<std::pair<double, double>>& tempoHistory() const { return m_tempoHistory; }
 
 private:
     void update(bool final);
@@ -64,6 +70,8 @@ private:
     void trimWindow();
     // Appends the part of `s` after what is already decided, if any.
     void decide(AnalysedSegment s);
+    // A window's tempo at the metrical level held so far (see the .cpp).
+    double holdLevel(double bpm);
 
     StreamingConfig m_config;
     std::vector<float> m_window;         // the last windowSeconds of samples
@@ -77,7 +85,10 @@ private:
     // instead of raising the room's noise to the music's level.
     double m_loudLevel = 0.0;
     std::vector<AnalysedSegment> m_decided;
+    std::vector<double> m_beats;
+    std::vector<std::pair<double, double>> m_tempoHistory;
     std::size_t m_handedOut = 0;
+    int m_otherLevelUpdates = 0;         // updates in a row that heard the tempo at another level
     LiveMusicState m_state;
 };
 
