@@ -240,7 +240,9 @@ OnsetCount countOnsets(std::span<const float> envelope, double rate) {
     for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + static_cast<double>(envelope[i]);
     const auto half = static_cast<std::size_t>(std::max(1.0, rate));    // 1 s each side
     const auto near = static_cast<std::size_t>(std::max(1.0, std::round(0.035 * rate)));
-    std::size_t peaks = 0, maxima = 0;
+    std::size_t peaks = 0, maxima = 0, strong = 0;
+    const float top = *std::max_element(envelope.begin(), envelope.end());
+    const auto strongFloor = static_cast<float>(kStrongOnsetShare) * top;
     for (std::size_t i = near; i + near < n; ++i) {
         const float v = envelope[i];
         if (!(v > 0.0f)) continue;
@@ -250,11 +252,15 @@ OnsetCount countOnsets(std::span<const float> envelope, double rate) {
         ++maxima;
         const std::size_t lo = i > half ? i - half : 0, hi = std::min(n, i + half + 1);
         const double mean = (prefix[hi] - prefix[lo]) / static_cast<double>(hi - lo);
-        if (static_cast<double>(v) > 2.0 * mean) ++peaks;
+        if (static_cast<double>(v) > 2.0 * mean) {
+            ++peaks;
+            if (v >= strongFloor) ++strong;
+        }
     }
     OnsetCount out;
     out.perSecond = static_cast<double>(peaks) * rate / static_cast<double>(n);
     out.clarity = maxima > 0 ? static_cast<double>(peaks) / static_cast<double>(maxima) : 0.0;
+    out.strong = strong;
     return out;
 }
 
@@ -586,11 +592,19 @@ Analysis analyseFeatures(const MusicFeatures& features, const AnalysisOptions& o
     a.beats = haveEnvelope && options.onsetBeatsForTempo ? tracked : features.beats;
     const TempoEstimate tempo = estimateTempoFromBeats(a.beats, features.duration);
     const BeatLevelConfig& level = options.beatLevel;
+    const OnsetCount count = haveEnvelope ? countOnsets(features.onsetEnvelope, features.onsetRate) : OnsetCount{};
+    // A steady tone has no beat, however regular the ripples the tracker
+    // finds in it (a square wave was read at 46 BPM, mains hum too).
+    constexpr std::size_t kMinStrongOnsets = 4;
+    if (haveEnvelope && count.strong < kMinStrongOnsets) {
+        a.beats.clear();
+        a.tempoBpm = 0.0;
+        return a;
+    }
     double density = features.onsetsPerSecond;   // exact for MIDI
     if (!(density > 0.0) && haveEnvelope) {
         // Counted in the envelope only where onsets stand out of it (not a
         // bowed legato's): 0, not known, leaves the surface rhythm out.
-        const OnsetCount count = countOnsets(features.onsetEnvelope, features.onsetRate);
         density = count.clarity >= level.minOnsetClarity ? count.perSecond : 0.0;
     }
     // Onsets per second of music: a long silence (a lead-in, a recording's

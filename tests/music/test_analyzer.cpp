@@ -180,6 +180,28 @@ TEST(Analyzer, ALongSilenceHasNoBeats) {
     EXPECT_NEAR(beatsBpm(late) / late.tempoBpm, 1.0, 0.04);
 }
 
+// A steady tone starts once and then only ripples: a 220 Hz square wave and
+// 50 Hz mains hum have no beat (they were read at 46 BPM), while the same
+// square wave struck every half second has one.
+TEST(Analyzer, ASteadyToneHasNoBeat) {
+    const double rate = kAnalysisRate;
+    std::vector<float> square(static_cast<std::size_t>(10.0 * rate)), hum(square.size()), struck(square.size());
+    for (std::size_t i = 0; i < square.size(); ++i) {
+        const double t = static_cast<double>(i) / rate;
+        square[i] = std::sin(2.0 * std::numbers::pi * 220.0 * t) >= 0.0 ? 0.3f : -0.3f;
+        hum[i] = static_cast<float>(0.3 * std::sin(2.0 * std::numbers::pi * 50.0 * t));
+        struck[i] = static_cast<float>(static_cast<double>(square[i]) * std::exp(-std::fmod(t, 0.5) / 0.15));
+    }
+    for (const auto* signal : {&square, &hum}) {
+        const Analysis a = analyseAudio(*signal);
+        EXPECT_EQ(a.tempoBpm, 0.0);
+        EXPECT_TRUE(a.beats.empty()) << a.beats.size() << " beats";
+    }
+    const Analysis notes = analyseAudio(struck);
+    EXPECT_GT(notes.tempoBpm, 0.0);
+    EXPECT_FALSE(notes.beats.empty());
+}
+
 TEST(Analyzer, DrumsAreRhythmNotHarmony) {
     const MidiFile plain = cadenceMidi();
     const MidiFile drummed = withRockBeat(plain);

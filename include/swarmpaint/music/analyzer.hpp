@@ -244,10 +244,16 @@ double onsetDensity(std::span<const float> envelope, double rate);
 // renders: 0.15-0.70); a bowed legato's note changes barely do, and most
 // maxima are the floor's wiggles (string renders: 0.05-0.10), so the count
 // misses most notes there.
+// `strong` counts the onsets that also reach kStrongOnsetShare of the
+// envelope's largest value: a steady tone (a test tone, mains hum, a held
+// organ chord) starts once and then only ripples, at under 1 % of that
+// start, where music's onsets stay within a few times of its loudest.
 struct OnsetCount {
     double perSecond = 0.0;
-    double clarity = 0.0;   // 0..1
+    double clarity = 0.0;     // 0..1
+    std::size_t strong = 0;
 };
+inline constexpr double kStrongOnsetShare = 0.03;
 OnsetCount countOnsets(std::span<const float> envelope, double rate);
 
 // The segments as a .lab file (start end label, seconds, Harte labels).
