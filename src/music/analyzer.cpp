@@ -429,6 +429,21 @@ MusicFeatures extractMidiFeatures(const MidiFile& midi) {
     f.duration = midi.duration;
     f.frames = midiChroma(midi, kHop, kAnalysisRate);
     f.symbolic = true;
+    {
+        // A struck drum sounds for a moment even when its note-off is at once.
+        constexpr double kShortestSound = 0.1;   // s
+        std::vector<std::pair<double, double>> notes;
+        notes.reserve(midi.notes.size());
+        for (const MidiNote& n : midi.notes) notes.emplace_back(n.start, std::max(n.end, n.start + kShortestSound));
+        std::sort(notes.begin(), notes.end());
+        for (const auto& n : notes) {
+            if (!f.sounding.empty() && n.first <= f.sounding.back().second) {
+                f.sounding.back().second = std::max(f.sounding.back().second, n.second);
+            } else {
+                f.sounding.push_back(n);
+            }
+        }
+    }
     if (tempoMapFitsOnsets(midi) && !midi.tempos.empty()) {
         // The file's own beat grid: quarter notes through the tempo map.
         const double total = quartersAt(midi, midi.duration);
@@ -520,9 +535,14 @@ std::vector<double> beatsAtLevel(const std::vector<double>& beats, double ratio,
     return best;
 }
 
+// A silence before the music starts or after it stops (in a stream: so far)
+// is no rest within it from this long on: no beat goes on through it.
+constexpr double kEdgeSilenceSeconds = 1.0;   // s
+
 // Stretches [start, end) s in which every chroma frame is under `energy` for
-// at least minSeconds: the music is silent there (a long lead-in, the end of
-// a recording), not resting.
+// at least minSeconds (kEdgeSilenceSeconds at the start and the end): the
+// music is silent there (a long lead-in, the end of a recording, a pause a
+// live stream is in), not resting.
 std::vector<std::pair<double, double>> silentStretches(const std::vector<ChromaFrame>& frames, double energy, double minSeconds) {
     std::vector<std::pair<double, double>> out;
     std::size_t i = 0;
@@ -536,7 +556,8 @@ std::vector<std::pair<double, double>> silentStretches(const std::vector<ChromaF
         const double hop = frames.size() > 1 ? frames[1].time - frames[0].time : 0.0;
         const double start = i == 0 ? 0.0 : frames[i].time - 0.5 * hop;
         const double end = j < frames.size() ? frames[j].time - 0.5 * hop : frames.back().time + 0.5 * hop;
-        if (end - start >= minSeconds) out.emplace_back(start, end);
+        const bool edge = i == 0 || j == frames.size();
+        if (end - start >= (edge ? std::min(minSeconds, kEdgeSilenceSeconds) : minSeconds)) out.emplace_back(start, end);
         i = j;
     }
     return out;
@@ -547,9 +568,22 @@ bool within(const std::vector<std::pair<double, double>>& stretches, double t) {
     return std::any_of(stretches.begin(), stretches.end(), [t](const auto& s) { return t >= s.first && t < s.second; });
 }
 
-// The silences of f longer than a rest (AnalysisOptions::restHoldSeconds).
+// The silences of f of at least AnalysisOptions::beatSilenceSeconds: for
+// MIDI the gaps between its sounding notes (drums too), for audio the
+// stretches of quiet frames.
 std::vector<std::pair<double, double>> silences(const MusicFeatures& f, const AnalysisOptions& o) {
-    return silentStretches(f.frames, o.chords.silenceEnergy, o.restHoldSeconds);
+    const double shortest = o.beatSilenceSeconds;
+    if (!(shortest > 0.0)) return {};
+    if (!f.symbolic || f.sounding.empty()) return silentStretches(f.frames, o.chords.silenceEnergy, shortest);
+    std::vector<std::pair<double, double>> out;
+    const double edge = std::min(shortest, kEdgeSilenceSeconds);
+    double from = 0.0;
+    for (const auto& [start, end] : f.sounding) {
+        if (start - from >= (out.empty() && from == 0.0 ? edge : shortest)) out.emplace_back(from, start);
+        from = std::max(from, end);
+    }
+    if (f.duration - from >= edge) out.emplace_back(from, f.duration);
+    return out;
 }
 
 // The beats at the level chosen (beatsAtLevel), none in the `quiet`
@@ -648,12 +682,13 @@ Analysis analyseMidi(const MidiFile& midi, const AnalysisOptions& options) {
     // quarter-note tempo, or of the dotted quarter in a compound metre.
     {
         // The map in force: Standard MIDI's 120 BPM until the first tempo
-        // event, and only the changes made while the music plays (a change
-        // after the last note lasts no time; one before it rules from 0).
+        // event, then only the changes made while the music plays (a change
+        // after the last note lasts no time).
         std::vector<std::pair<double, double>> changes;   // (time s, quarter notes per minute)
         for (const auto& t : midi.tempos) {
             const double time = std::max(0.0, t.time);
             const double qpm = 60e6 / t.microsecondsPerQuarter;
+            // Standard MIDI's 120 BPM rules until the first tempo event.
             if (changes.empty() && time > 0.0) changes.emplace_back(0.0, 60e6 / kMidiDefaultMicrosecondsPerQuarter);
             if (time > 0.0 && time >= midi.duration) break;
             if (!changes.empty() && changes.back().first == time) {

@@ -180,6 +180,24 @@ TEST(Analyzer, ALongSilenceHasNoBeats) {
     EXPECT_NEAR(beatsBpm(late) / late.tempoBpm, 1.0, 0.04);
 }
 
+// A drum intro is music: its beats stay, though the chroma leaves drums out
+// (8 s of a General MIDI kit, channel 10, then the cadence).
+TEST(Analyzer, AMidiDrumIntroKeepsItsBeats) {
+    MidiFile m = cadenceMidi();
+    const double intro = 8.0;   // s
+    for (auto& n : m.notes) {
+        n.start += intro;
+        n.end += intro;
+    }
+    for (double t = 0.0; t < intro; t += 0.5) m.notes.push_back({t, t + 0.05, t == std::floor(t) ? 36 : 42, 100, kPercussionChannel, 0});
+    m.duration += intro;
+    std::stable_sort(m.notes.begin(), m.notes.end(), [](const MidiNote& a, const MidiNote& b) { return a.start < b.start; });
+    const Analysis a = analyseMidi(m);
+    const auto inIntro = std::count_if(a.beats.begin(), a.beats.end(), [&](double b) { return b < intro - 0.5; });
+    EXPECT_GE(inIntro, 10) << "beats in the drum intro";
+    EXPECT_NEAR(beatsBpm(a), 120.0, 0.5);
+}
+
 // A steady tone starts once and then only ripples: a 220 Hz square wave and
 // 50 Hz mains hum have no beat (they were read at 46 BPM), while the same
 // square wave struck every half second has one.

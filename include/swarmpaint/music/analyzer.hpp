@@ -107,6 +107,10 @@ struct AnalysisOptions {
     // (holdChordsThroughRests); 0 = every silence is N. Measured on dev:
     // MIDI majmin +0.019, audio +0.009.
     double restHoldSeconds = 4.0;
+    // s: a silence at least this long (a lead-in, a recording's tail) holds
+    // no beats and no tempo-curve points, and its time is left out of the
+    // surface rhythm's onset count; <= 0: no silence is set apart.
+    double beatSilenceSeconds = 4.0;
     BeatLevelConfig beatLevel;
     OnsetBeatConfig onsetBeats;   // our onset beat tracker (audio when onsetBeatsFor*, MIDI performances)
     double maxSpanSeconds = 0.5;  // s: longer inter-beat gaps are cut into spans this long at most
@@ -154,6 +158,10 @@ struct MusicFeatures {
     // then counts the peaks of onsetEnvelope (onsetDensity).
     double onsetsPerSecond = 0.0;
     bool symbolic = false;                 // from MIDI: exact notes, exact bass
+    // MIDI: the times (s) some note sounds, drums too, merged and in order
+    // (the frames' chroma leaves drums out). Empty (audio): the frames'
+    // energy tells silence.
+    std::vector<std::pair<double, double>> sounding;
 };
 
 // Samples between chroma frames at kAnalysisRate (46 ms).
