@@ -82,16 +82,26 @@ void StreamingAnalyzer::update(bool final) {
     const Analysis a = analyseAudio(m_window, options);
     ++m_state.updates;
     m_state.key = a.globalKey;
+    // The window's tempo over the one held: 1, or the level it was folded from.
+    double fold = 1.0;
     if (a.tempoBpm > 0.0) {
         m_state.tempoBpm = holdLevel(a.tempoBpm);
+        fold = a.tempoBpm / m_state.tempoBpm;
+        // The final update can fall where the last regular one did.
+        if (!m_tempoHistory.empty() && m_tempoHistory.back().first == now) m_tempoHistory.pop_back();
         m_tempoHistory.emplace_back(now, m_state.tempoBpm);
+    } else {
+        m_otherLevel = 0.0;   // no beat heard: no run of another level either
+        m_otherLevelUpdates = 0;
     }
     const double horizon = final ? now : now - m_config.lagSeconds;
     // The window's beats up to the horizon, after those decided before, at
     // the level held: a beat closer than 3/4 of the held period to the last
-    // one is that beat heard again or a subdivision of it; a gap of two to
-    // four periods is filled evenly (a window at half the held level).
+    // one is that beat heard again or a subdivision of it. A window read at
+    // a half or a third of the held level has its gaps of two or three held
+    // periods filled evenly (only those: a rest or a silence stays empty).
     const double period = m_state.tempoBpm > 0.0 ? 60.0 / m_state.tempoBpm : 0.0;   // s
+    const double perWindowBeat = fold < 0.9 ? std::round(1.0 / fold) : 1.0;       // held beats per window beat
     for (double b : a.beats) {
         const double t = b + offset;
         if (t > horizon) break;
@@ -101,8 +111,8 @@ void StreamingAnalyzer::update(bool final) {
         }
         const double gap = t - m_beats.back();
         if (gap < std::max(0.05, 0.75 * period)) continue;
-        if (period > 0.0 && gap > 1.5 * period && gap < 4.5 * period) {
-            const double n = std::round(gap / period);
+        if (perWindowBeat > 1.0 && std::abs(gap / period - perWindowBeat) < 0.25 * perWindowBeat) {
+            const double n = perWindowBeat;
             const double from = m_beats.back();
             for (double k = 1.0; k < n; k += 1.0) m_beats.push_back(from + k * gap / n);
         }
@@ -131,18 +141,24 @@ double StreamingAnalyzer::holdLevel(double bpm) {
     if (!(held > 0.0)) return bpm;
     if (std::abs(bpm / held - 1.0) < kSameTempo) {
         m_otherLevelUpdates = 0;
+        m_otherLevel = 0.0;
         return bpm;
     }
     for (double f : {2.0, 0.5, 3.0, 1.0 / 3.0, 1.5, 2.0 / 3.0}) {
         if (std::abs(bpm / (held * f) - 1.0) < kSameTempo) {
-            if (++m_otherLevelUpdates >= kLevelSwitchUpdates) {
+            // The same other level as the update before, or a new run.
+            m_otherLevelUpdates = f == m_otherLevel ? m_otherLevelUpdates + 1 : 1;
+            m_otherLevel = f;
+            if (m_otherLevelUpdates >= kLevelSwitchUpdates) {
                 m_otherLevelUpdates = 0;
+                m_otherLevel = 0.0;
                 return bpm;
             }
             return bpm / f;
         }
     }
     m_otherLevelUpdates = 0;   // a tempo of its own: the music changed
+    m_otherLevel = 0.0;
     return bpm;
 }
 

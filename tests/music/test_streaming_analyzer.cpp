@@ -39,6 +39,29 @@ std::vector<AnalysedSegment> stream(const std::vector<float>& audio, std::size_t
     return a.decided();
 }
 
+// Beats are decided as the stream goes, increasing, and none in a silence
+// longer than a rest: a 60 BPM chord pulse with a 6.5 s pause in the middle,
+// silent for 5 s after the last release (the gap-filling for windows read at
+// half the held level must not fill it).
+TEST(StreamingAnalyzer, DecidedBeatsLeaveASilenceEmpty) {
+    MidiFile m;
+    const std::vector<std::vector<int>> chords = {{48, 60, 64, 67}, {41, 60, 65, 69}, {43, 59, 62, 67}, {48, 60, 64, 67}};
+    double t = 0.0;
+    for (int k = 0; k < 40; ++k) {
+        if (k == 20) t += 6.5;   // the pause, from 20 s to 26.5 s
+        for (int p : chords[static_cast<std::size_t>(k / 2) % 4]) m.notes.push_back({t, t + 0.9, p, 90, 0, 0});
+        t += 1.0;
+    }
+    m.duration = t;
+    StreamingAnalyzer a;
+    stream(synthesize(m), 4096, a);
+    const auto& beats = a.decidedBeats();
+    ASSERT_GT(beats.size(), 10u);
+    for (std::size_t i = 1; i < beats.size(); ++i) EXPECT_GT(beats[i], beats[i - 1]);
+    for (double b : beats) EXPECT_FALSE(b > 22.5 && b < 26.0) << "a beat at " << b << " s, in the pause";
+    EXPECT_FALSE(a.tempoHistory().empty());
+}
+
 TEST(StreamingAnalyzer, SameSegmentsWhateverTheBlocksAndTheRightChords) {
     const auto audio = progression();
     StreamingAnalyzer small, large;

@@ -88,7 +88,8 @@ private:
     std::vector<double> m_beats;
     std::vector<std::pair<double, double>> m_tempoHistory;
     std::size_t m_handedOut = 0;
-    int m_otherLevelUpdates = 0;         // updates in a row that heard the tempo at another level
+    int m_otherLevelUpdates = 0;         // updates in a row that heard the tempo at m_otherLevel
+    double m_otherLevel = 0.0;           // that level over the held one (0: none)
     LiveMusicState m_state;
 };
 
