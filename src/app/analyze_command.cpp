@@ -79,7 +79,8 @@ void commitText(const OutputPlace& place) {
 }
 
 // The file through the streaming analyser in 4096-sample blocks, as live
-// input would arrive: the decided segments, the last window's key and tempo.
+// input would arrive: the decided segments and beats, the last window's key,
+// the tempo each update heard and their median.
 music::Analysis analyseStreaming(const AnalyzeOptions& o, const music::AnalysisOptions& options) {
     music::AudioFileReader reader(o.path);
     music::StreamingConfig config;
@@ -161,7 +162,12 @@ int runAnalyze(const AnalyzeOptions& o) {
         if (lab) discardOutput(*lab);
         throw;
     }
-    if (lab) commitText(*lab);
+    try {
+        if (lab) commitText(*lab);
+    } catch (...) {
+        if (json) discardOutput(*json);
+        throw;
+    }
     if (json) commitText(*json);
     // With no --lab or --json the chords go to stdout, to be piped or saved,
     // and the summary to stderr, so the two do not mix.

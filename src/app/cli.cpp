@@ -71,11 +71,11 @@ or a Standard MIDI file.
 Options:
   --lab FILE       chord segments as 'start end label' lines (seconds)
   --json FILE      everything: key, tempo_bpm, tempo_curve, beats (at the
-                   tempo's level; none in silences longer than 4 s),
-                   local_keys, segments [{start, end, chord, key, function,
-                   confidence}]; the keys are null where no chord was heard
-                   at all (silence, noise, drums alone), tempo_bpm 0 with
-                   no beat
+                   tempo's level; none before the music, after it or in a
+                   silence of 4 s or more), local_keys, segments [{start,
+                   end, chord, key, function, confidence}]; the keys are
+                   null where no chord was heard at all (silence, noise,
+                   drums alone), tempo_bpm 0 with no beat
   --online         decode chords causally (as for live music)
   --stream         audio through the streaming analyser, block by block, as
                    live input arrives (16 s windows, decided 0.5 s behind):
@@ -86,7 +86,8 @@ Options:
   --quiet          no progress bar
   --               what follows is the FILE, even if it starts with '-'
 Without --lab or --json the segments are printed (stdout), the summary
-goes to stderr. Both outputs are written, or neither.
+goes to stderr. An output is never left half-written, and when one of the
+two cannot be written the other is not kept.
 )";
 
 const char* const kRenderUsage = R"(Usage: swarmpaint render MUSIC [options]
@@ -262,7 +263,8 @@ public:
         return positional[0];
     }
     [[noreturn]] void unknown() const {
-        usageError("unknown option '" + m_arg + "' for " + m_command + " (see 'swarmpaint help " + m_command + "')");
+        usageError("unknown option '" + m_arg + "' for " + m_command + " (see 'swarmpaint help " + m_command +
+                   "'; a file whose name starts with '-' goes after --)");
     }
 
 private:
@@ -298,8 +300,10 @@ bool walkArguments(const std::vector<std::string>& args, const std::string& comm
             std::fputs(usage, stdout);
             return false;
         }
-        if (w.isOption() && !seen.insert(arg).second) {
-            usageError(arg + ": given twice (see 'swarmpaint help " + command + "')");
+        // -o and -q are --out and --quiet.
+        const std::string name = arg == "-o" ? "--out" : arg == "-q" ? "--quiet" : arg;
+        if (w.isOption() && !seen.insert(name).second) {
+            usageError(name + ": given twice (see 'swarmpaint help " + command + "')");
         }
         if (take(w)) continue;
         if (w.isOption()) w.unknown();

@@ -203,7 +203,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadRun{"analyze SCEN --lag 0.3", "--lag: sets the delay of --online or --stream"},
                       BadRun{"analyze SCEN --online --stream", "give one"},
                       BadRun{"analyze SCEN --lab a.lab --lab b.lab", "--lab: given twice"},
-                      BadRun{"simulate SCEN --seconds 1 --seconds=2", "--seconds: given twice"}),
+                      BadRun{"simulate SCEN --seconds 1 --seconds=2", "--seconds: given twice"},
+                      BadRun{"simulate SCEN -o a.png --out b.png", "--out: given twice"}),
     [](const ::testing::TestParamInfo<BadRun>& param) {
         std::string n = std::to_string(param.index) + "_" + param.param.args;
         for (char& ch : n) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
