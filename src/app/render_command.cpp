@@ -284,9 +284,11 @@ int runSynth(const SynthCommandOptions& o) {
         throw InputError(o.midiPath, "", "not a MIDI file (no MThd header)");
     }
     const music::MidiFile midi = readMidiWithNotes(o.midiPath);
-    // Refused before hours of synthesis and gigabytes of memory, not after.
+    // Refused before hours of synthesis and gigabytes of memory, not after
+    // (with room for the last notes' release, which the synth adds).
+    constexpr double kReleaseRoom = 10.0;   // s
     const double longest = music::maxWavSeconds(music::kAnalysisRate);
-    if (midi.duration > longest) {
+    if (midi.duration + kReleaseRoom > longest) {
         char text[160];
         std::snprintf(text, sizeof text, "lasts %.1f h; a WAV file holds at most %.1f h of 16-bit mono audio at %.0f Hz",
                       midi.duration / 3600.0, longest / 3600.0, music::kAnalysisRate);

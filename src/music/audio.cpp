@@ -735,10 +735,24 @@ void writeWav(const std::string& path, std::span<const float> mono, double rate,
     writeWav(path, mono, 1, rate, format);
 }
 
-double maxWavSeconds(double rate, WavSampleFormat format) {
+namespace {
+
+// The RIFF size of a WAV file (all but its first 8 bytes) holding dataBytes
+// of samples; it must fit 32 bits.
+std::uint64_t riffSize(WavSampleFormat format, std::uint64_t dataBytes) {
     const bool isFloat = format == WavSampleFormat::Float32;
-    const double header = 4 + (8 + (isFloat ? 18 : 16)) + (isFloat ? 12 : 0) + 8;   // bytes before the samples
-    return (static_cast<double>(0xFFFFFFFFu) - header) / (isFloat ? 4.0 : 2.0) / rate;
+    const std::uint64_t fmtBytes = isFloat ? 18 : 16;
+    const std::uint64_t factBytes = isFloat ? 12 : 0;
+    return 4 + (8 + fmtBytes) + factBytes + (8 + dataBytes);
+}
+
+std::uint64_t bytesPerSample(WavSampleFormat format) { return format == WavSampleFormat::Float32 ? 4 : 2; }
+
+}  // namespace
+
+double maxWavSeconds(double rate, WavSampleFormat format) {
+    const auto header = static_cast<double>(riffSize(format, 0));
+    return (static_cast<double>(0xFFFFFFFFu) - header) / static_cast<double>(bytesPerSample(format)) / rate;
 }
 
 void writeWav(const std::string& path, std::span<const float> interleaved, int channels, double rate, WavSampleFormat format) {
@@ -755,14 +769,13 @@ void writeWav(const std::string& path, std::span<const float> interleaved, int c
                                        " Hz is not a whole number in 1..4294967295");
     }
     const bool isFloat = format == WavSampleFormat::Float32;
-    const std::uint64_t bytesPerSample = isFloat ? 4 : 2;
-    const std::uint64_t blockAlign = bytesPerSample * channelCount;
+    const std::uint64_t sampleBytes = bytesPerSample(format);
+    const std::uint64_t blockAlign = sampleBytes * channelCount;
     const auto sampleRate = static_cast<std::uint64_t>(rate);
     const std::uint64_t byteRate = sampleRate * blockAlign;
-    const std::uint64_t dataBytes = interleaved.size() * bytesPerSample;
+    const std::uint64_t dataBytes = interleaved.size() * sampleBytes;
     const std::uint64_t fmtBytes = isFloat ? 18 : 16;
-    const std::uint64_t factBytes = isFloat ? 12 : 0;
-    const std::uint64_t riffBytes = 4 + (8 + fmtBytes) + factBytes + (8 + dataBytes);
+    const std::uint64_t riffBytes = riffSize(format, dataBytes);
     if (blockAlign > 0xFFFF || byteRate > 0xFFFFFFFFu || riffBytes > 0xFFFFFFFFu) {
         throw InputError(path, "", "cannot write WAV file: too much data for the format (4 GiB at most)");
     }
@@ -778,7 +791,7 @@ void writeWav(const std::string& path, std::span<const float> interleaved, int c
     putLe(header, sampleRate, 4);
     putLe(header, byteRate, 4);
     putLe(header, blockAlign, 2);
-    putLe(header, bytesPerSample * 8, 2);
+    putLe(header, sampleBytes * 8, 2);
     if (isFloat) {
         putLe(header, 0, 2);   // cbSize
         putTag(header, "fact");
