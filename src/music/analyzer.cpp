@@ -540,10 +540,11 @@ std::vector<double> beatsAtLevel(const std::vector<double>& beats, double ratio,
 constexpr double kEdgeSilenceSeconds = 1.0;   // s
 
 // Stretches [start, end) s in which every chroma frame is under `energy` for
-// at least minSeconds (kEdgeSilenceSeconds at the start and the end): the
-// music is silent there (a long lead-in, the end of a recording, a pause a
-// live stream is in), not resting.
-std::vector<std::pair<double, double>> silentStretches(const std::vector<ChromaFrame>& frames, double energy, double minSeconds) {
+// at least minSeconds (edgeSeconds at the start and the end): the music is
+// silent there (a long lead-in, the end of a recording, a pause a live
+// stream is in), not resting.
+std::vector<std::pair<double, double>> silentStretches(const std::vector<ChromaFrame>& frames, double energy, double minSeconds,
+                                                       double edgeSeconds) {
     std::vector<std::pair<double, double>> out;
     std::size_t i = 0;
     while (i < frames.size()) {
@@ -557,7 +558,7 @@ std::vector<std::pair<double, double>> silentStretches(const std::vector<ChromaF
         const double start = i == 0 ? 0.0 : frames[i].time - 0.5 * hop;
         const double end = j < frames.size() ? frames[j].time - 0.5 * hop : frames.back().time + 0.5 * hop;
         const bool edge = i == 0 || j == frames.size();
-        if (end - start >= (edge ? std::min(minSeconds, kEdgeSilenceSeconds) : minSeconds)) out.emplace_back(start, end);
+        if (end - start >= (edge ? edgeSeconds : minSeconds)) out.emplace_back(start, end);
         i = j;
     }
     return out;
@@ -568,15 +569,17 @@ bool within(const std::vector<std::pair<double, double>>& stretches, double t) {
     return std::any_of(stretches.begin(), stretches.end(), [t](const auto& s) { return t >= s.first && t < s.second; });
 }
 
-// The silences of f of at least AnalysisOptions::beatSilenceSeconds: for
+// The silences of f of at least AnalysisOptions::beatSilenceSeconds, and
+// with `edges` those from kEdgeSilenceSeconds before the music and after it
+// (for the beats; the onset count's time leaves out only the long ones): for
 // MIDI the gaps between its sounding notes (drums too), for audio the
 // stretches of quiet frames.
-std::vector<std::pair<double, double>> silences(const MusicFeatures& f, const AnalysisOptions& o) {
+std::vector<std::pair<double, double>> silences(const MusicFeatures& f, const AnalysisOptions& o, bool edges) {
     const double shortest = o.beatSilenceSeconds;
     if (!(shortest > 0.0)) return {};
-    if (!f.symbolic || f.sounding.empty()) return silentStretches(f.frames, o.chords.silenceEnergy, shortest);
+    const double edge = edges ? std::min(shortest, kEdgeSilenceSeconds) : shortest;
+    if (!f.symbolic || f.sounding.empty()) return silentStretches(f.frames, o.chords.silenceEnergy, shortest, edge);
     std::vector<std::pair<double, double>> out;
-    const double edge = std::min(shortest, kEdgeSilenceSeconds);
     double from = 0.0;
     for (const auto& [start, end] : f.sounding) {
         if (start - from >= (out.empty() && from == 0.0 ? edge : shortest)) out.emplace_back(from, start);
@@ -643,9 +646,8 @@ Analysis analyseFeatures(const MusicFeatures& features, const AnalysisOptions& o
     }
     // Onsets per second of music: a long silence (a lead-in, a recording's
     // tail) is not a slow surface rhythm.
-    const auto quiet = silences(features, options);
     double silent = 0.0;
-    for (const auto& [from, to] : quiet) silent += to - from;
+    for (const auto& [from, to] : silences(features, options, false)) silent += to - from;
     if (features.duration > silent) density *= features.duration / (features.duration - silent);
     double trackedBpm = tempo.bpm;
     bool threeTatums = false;
@@ -657,7 +659,8 @@ Analysis analyseFeatures(const MusicFeatures& features, const AnalysisOptions& o
     }
     a.tempoBpm = chooseBeatLevel(trackedBpm, medianChordSeconds(a.segments), density, level, threeTatums);
     const double scale = tempo.bpm > 0.0 ? a.tempoBpm / tempo.bpm : 1.0;
-    // The curve and the beats at that level, and nothing in long silences.
+    // The curve and the beats at that level, and nothing in silences.
+    const auto quiet = silences(features, options, true);
     for (const auto& [t, bpm] : tempo.curve) {
         if (!within(quiet, t)) a.tempoCurve.emplace_back(t, bpm * scale);
     }
@@ -719,7 +722,7 @@ Analysis analyseMidi(const MidiFile& midi, const AnalysisOptions& options) {
     }
     // The map's quarters, as beats of the metre (dotted quarters in 6/8,
     // from the first bar line).
-    a.beats = placeBeats(f.beats, 1.0 / beatQuarters(midi), f, silences(f, options));
+    a.beats = placeBeats(f.beats, 1.0 / beatQuarters(midi), f, silences(f, options, true));
     return a;
 }
 
