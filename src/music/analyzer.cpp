@@ -570,20 +570,21 @@ bool within(const std::vector<std::pair<double, double>>& stretches, double t) {
 }
 
 // The silences of f of at least AnalysisOptions::beatSilenceSeconds, and
-// with `edges` those from kEdgeSilenceSeconds before the music and after it
-// (for the beats; the onset count's time leaves out only the long ones): for
-// MIDI the gaps between its sounding notes (drums too), for audio the
-// stretches of quiet frames.
-std::vector<std::pair<double, double>> silences(const MusicFeatures& f, const AnalysisOptions& o, bool edges) {
+// those from kEdgeSilenceSeconds before the music and after it: for MIDI
+// the gaps between its sounding notes (drums too), for audio the stretches
+// of quiet frames.
+std::vector<std::pair<double, double>> silences(const MusicFeatures& f, const AnalysisOptions& o) {
     const double shortest = o.beatSilenceSeconds;
     if (!(shortest > 0.0)) return {};
-    const double edge = edges ? std::min(shortest, kEdgeSilenceSeconds) : shortest;
+    const double edge = std::min(shortest, kEdgeSilenceSeconds);
     if (!f.symbolic || f.sounding.empty()) return silentStretches(f.frames, o.chords.silenceEnergy, shortest, edge);
     std::vector<std::pair<double, double>> out;
     double from = 0.0;
+    bool first = true;   // the gap before the first note is an edge
     for (const auto& [start, end] : f.sounding) {
-        if (start - from >= (out.empty() && from == 0.0 ? edge : shortest)) out.emplace_back(from, start);
+        if (start - from >= (first ? edge : shortest)) out.emplace_back(from, start);
         from = std::max(from, end);
+        first = false;
     }
     if (f.duration - from >= edge) out.emplace_back(from, f.duration);
     return out;
@@ -645,9 +646,13 @@ Analysis analyseFeatures(const MusicFeatures& features, const AnalysisOptions& o
         density = count.clarity >= level.minOnsetClarity ? count.perSecond : 0.0;
     }
     // Onsets per second of music: a long silence (a lead-in, a recording's
-    // tail) is not a slow surface rhythm.
+    // tail) is not a slow surface rhythm. The short edge silences stay in
+    // the count's time (leaving them out moved a slow movement's level).
+    const auto quiet = silences(features, options);
     double silent = 0.0;
-    for (const auto& [from, to] : silences(features, options, false)) silent += to - from;
+    for (const auto& [from, to] : quiet) {
+        if (to - from >= options.beatSilenceSeconds) silent += to - from;
+    }
     if (features.duration > silent) density *= features.duration / (features.duration - silent);
     double trackedBpm = tempo.bpm;
     bool threeTatums = false;
@@ -660,7 +665,6 @@ Analysis analyseFeatures(const MusicFeatures& features, const AnalysisOptions& o
     a.tempoBpm = chooseBeatLevel(trackedBpm, medianChordSeconds(a.segments), density, level, threeTatums);
     const double scale = tempo.bpm > 0.0 ? a.tempoBpm / tempo.bpm : 1.0;
     // The curve and the beats at that level, and nothing in silences.
-    const auto quiet = silences(features, options, true);
     for (const auto& [t, bpm] : tempo.curve) {
         if (!within(quiet, t)) a.tempoCurve.emplace_back(t, bpm * scale);
     }
@@ -691,7 +695,6 @@ Analysis analyseMidi(const MidiFile& midi, const AnalysisOptions& options) {
         for (const auto& t : midi.tempos) {
             const double time = std::max(0.0, t.time);
             const double qpm = 60e6 / t.microsecondsPerQuarter;
-            // Standard MIDI's 120 BPM rules until the first tempo event.
             if (changes.empty() && time > 0.0) changes.emplace_back(0.0, 60e6 / kMidiDefaultMicrosecondsPerQuarter);
             if (time > 0.0 && time >= midi.duration) break;
             if (!changes.empty() && changes.back().first == time) {
@@ -722,7 +725,7 @@ Analysis analyseMidi(const MidiFile& midi, const AnalysisOptions& options) {
     }
     // The map's quarters, as beats of the metre (dotted quarters in 6/8,
     // from the first bar line).
-    a.beats = placeBeats(f.beats, 1.0 / beatQuarters(midi), f, silences(f, options, true));
+    a.beats = placeBeats(f.beats, 1.0 / beatQuarters(midi), f, silences(f, options));
     return a;
 }
 
