@@ -9,6 +9,8 @@
 #include "swarmpaint/music/synth.hpp"
 #include "swarmpaint/sim/assets.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -19,12 +21,27 @@ bool looksLikeMidi(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     char magic[4] = {};
     in.read(magic, 4);
-    return in.gcount() == 4 && std::string(magic, 4) == "MThd";
+    const std::string head(magic, static_cast<std::size_t>(in.gcount()));
+    if (head == "MThd") return true;
+    // Audio misnamed as MIDI is still audio.
+    for (const char* audio : {"RIFF", "RIFX", "RF64", "FORM", "fLaC", "OggS", "ID3"}) {
+        if (head.starts_with(audio)) return false;
+    }
+    // Otherwise a file named as MIDI is read as MIDI, so that a damaged or
+    // empty one is reported as the MIDI file it was meant to be, not as
+    // undecodable audio.
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext == ".mid" || ext == ".midi" || ext == ".smf" || ext == ".kar";
 }
 
 bool isScenarioFile(const std::string& path) { return path.ends_with(".json"); }
 
 music::MidiFile readMidiWithNotes(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) == 0 && !ec) {
+        throw InputError(path, "", "MIDI file is empty");
+    }
     music::MidiFile midi = music::readMidiFile(path);
     if (midi.notes.empty()) throw InputError(path, "", "the MIDI file has no notes");
     return midi;

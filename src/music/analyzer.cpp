@@ -7,7 +7,9 @@
 #include "swarmpaint/music/onset_beats.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <functional>
 
@@ -128,6 +130,21 @@ double medianChordSeconds(const std::vector<AnalysedSegment>& segments) {
     return d[d.size() / 2];
 }
 
+// How many pitch classes hold at least `share` of the strongest one in the
+// piece's treble chroma, summed over the piece with each frame weighted by
+// its energy. Not the bass chroma: each frame's is scaled to its strongest
+// note, so where hardly any bass sounds its noise counts in full (a lone C4
+// showed E and G there).
+int soundingPitchClasses(std::span<const ChromaFrame> frames, double share) {
+    std::array<double, 12> sum{};
+    for (const auto& fr : frames) {
+        for (std::size_t pc = 0; pc < 12; ++pc) sum[pc] += static_cast<double>(fr.energy) * static_cast<double>(fr.treble[pc]);
+    }
+    const double strongest = *std::max_element(sum.begin(), sum.end());
+    if (!(strongest > 0.0)) return 0;
+    return static_cast<int>(std::count_if(sum.begin(), sum.end(), [&](double v) { return v >= share * strongest; }));
+}
+
 // The options as they apply to these features: exact notes (MIDI) take the
 // symbolic span exponent and key concentration.
 AnalysisOptions optionsFor(const MusicFeatures& f, const AnalysisOptions& options) {
@@ -154,6 +171,11 @@ Analysis analyseFrames(const MusicFeatures& f, const AnalysisOptions& options) {
     if (!a.localKeys.empty()) a.localKeys.back().end = std::min(a.localKeys.back().end, a.duration);
     auto chords = decode(model, f, a.localKeys, o);
     holdChordsThroughRests(chords, o.restHoldSeconds);
+    if (a.duration < o.harmonyMinSeconds || soundingPitchClasses(frames, o.harmonyShare) < o.harmonyPitchClasses) {
+        // No harmony to read: one N over the piece, and no key.
+        a.localKeys.clear();
+        chords.assign(1, ChordSegment{0.0, a.duration, Chord{}, 0.0});
+    }
     attachKeysAndFunctions(a, chords, o.cadentialSixFour, o.augmentedSixth, o.online ? o.lagSeconds : -1.0);
     return a;
 }
@@ -305,13 +327,25 @@ MusicFeatures extractAudioFeatures(std::span<const float> samples, const Progres
     ChromaExtractor chroma(cc);
     BeatTracker beats;
     f.frames.reserve(samples.size() / kHop + 2);
-    const auto gain = static_cast<float>(requestedGain > 0.0 ? requestedGain : analysisGain(samples));
+    const double gain = requestedGain > 0.0 ? requestedGain : analysisGain(samples);
+    // A DC offset is no music, but a window's edges turn it into energy at
+    // the lowest notes (a constant 0.5 was read as Bb diminished). A one-pole
+    // high-pass at kDcCutoffHz takes it out; it starts from the first sample,
+    // so an offset present from the start leaves no step.
+    const double pole = std::exp(-2.0 * std::numbers::pi * kDcCutoffHz / kAnalysisRate);
+    double lastIn = !samples.empty() && std::isfinite(samples[0]) ? static_cast<double>(samples[0]) : 0.0;
+    double lastOut = 0.0;
     const std::size_t block = 1u << 16;
     std::vector<float> scaled(std::min(block, samples.size()));
     for (std::size_t i = 0; i < samples.size(); i += block) {
         const auto in = samples.subspan(i, std::min(block, samples.size() - i));
         const std::span<float> part(scaled.data(), in.size());
-        std::transform(in.begin(), in.end(), part.begin(), [gain](float v) { return gain * v; });
+        for (std::size_t j = 0; j < in.size(); ++j) {
+            const double x = std::isfinite(in[j]) ? static_cast<double>(in[j]) : 0.0;
+            lastOut = x - lastIn + pole * lastOut;
+            lastIn = x;
+            part[j] = static_cast<float>(gain * lastOut);
+        }
         chroma.process(part);
         beats.process(part);
         chroma.takeFrames(f.frames);

@@ -276,6 +276,7 @@ TEST(CliAnalyzeInput, ASampleRateBelowAKilohertzIsRefused) {
 struct BadFile {
     const char* name;
     const char* what;   // how the test makes it
+    const char* says = "";   // the error names this too (a MIDI file is called one)
 };
 
 class CliAnalyzeBadFile : public ::testing::TestWithParam<BadFile> {};
@@ -306,6 +307,7 @@ TEST_P(CliAnalyzeBadFile, ExitsTwoWithOneLineAndWritesNothing) {
     const Result r = analyze(file.filename().string(), dir);
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_NE(r.err.find(GetParam().name), std::string::npos) << r.err;   // names the file
+    EXPECT_NE(r.err.find(GetParam().says), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_FALSE(fs::exists(dir / "out.lab"));
     EXPECT_FALSE(fs::exists(dir / "out.json"));
@@ -315,12 +317,25 @@ INSTANTIATE_TEST_SUITE_P(Files, CliAnalyzeBadFile,
                          ::testing::Values(BadFile{"empty.wav", "empty"}, BadFile{"words.wav", "text"},
                                            BadFile{"garbage.mp3", "random"}, BadFile{"garbage.flac", "random"},
                                            BadFile{"nodata.wav", "header-only"}, BadFile{"cut.wav", "riff-only"},
-                                           BadFile{"silent.mid", "midi-no-notes"}),
+                                           BadFile{"silent.mid", "midi-no-notes"},
+                                           BadFile{"empty.mid", "empty", "MIDI file is empty"},
+                                           BadFile{"garbage.mid", "random", "not a Standard MIDI File"},
+                                           BadFile{"words.MIDI", "text", "not a Standard MIDI File"}),
                          [](const ::testing::TestParamInfo<BadFile>& p) {
                              std::string n = p.param.name;
                              for (char& ch : n) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                              return n;
                          });
+
+// A WAV misnamed .mid is still audio, read as audio.
+TEST(CliAnalyzeInput, AWavNamedMidIsReadAsAudio) {
+    const auto dir = freshDir();
+    swarmpaint::music::writeWav((dir / "chord.mid").string(), cMajor(44100.0, 6.0), 44100.0);
+    const Result r = analyze("chord.mid", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    // Tolerance as for the other readable inputs: 70 % of the time C:maj.
+    EXPECT_GE(shareOf(dir / "out.lab", "C:maj").first, 0.7) << slurp(dir / "out.lab");
+}
 
 // A WAV cut in the middle of its samples still holds audio: read what is there.
 TEST(CliAnalyzeInput, WavCutInItsSamplesIsReadUpToTheCut) {

@@ -395,6 +395,47 @@ TEST(Analyzer, SilenceIsNoChord) {
     EXPECT_EQ(keyName(cadence), "C major");
 }
 
+// What has no harmony has no chord and no key: a DC offset, a lone pitch
+// (a lone C fits the fifth of F minor as well as the root of C major, and
+// was read as F minor), an octave or an open fifth, and a tone too short to
+// have a pitch. Held 8 s (four 2 s notes), through audio and MIDI alike.
+TEST(Analyzer, WhatHasNoHarmonyHasNoChordAndNoKey) {
+    auto expectNothing = [](const Analysis& a, const std::string& what) {
+        for (const auto& s : a.segments) EXPECT_TRUE(s.chord.isNoChord()) << what << ": " << toHarte(s.chord);
+        EXPECT_EQ(keyName(a), "no key") << what;
+        EXPECT_TRUE(a.localKeys.empty()) << what;
+    };
+    const std::vector<float> dc(static_cast<std::size_t>(3 * kAnalysisRate), 0.5f);
+    expectNothing(analyseAudio(dc), "DC");
+    const std::pair<const char*, std::vector<int>> pitches[] = {{"C", {60}}, {"A", {57}}, {"octave", {48, 60}}, {"fifth", {48, 55}}};
+    for (const auto& [what, notes] : pitches) {
+        const MidiFile m = blockChords({notes}, 4);
+        expectNothing(analyseMidi(m), std::string(what) + " (MIDI)");
+        expectNothing(analyseAudio(synth(m)), std::string(what) + " (audio)");
+    }
+    // 10 ms of a triad: its spectrum spreads over several semitones.
+    auto click = synth(blockChords({{60, 64, 67}}, 1));
+    click.resize(static_cast<std::size_t>(0.01 * kAnalysisRate));
+    expectNothing(analyseAudio(click), "10 ms");
+    // Three pitch classes are a harmony: a bare triad has its chord and key.
+    const Analysis triad = analyseMidi(blockChords({{60, 64, 67}}, 4));
+    EXPECT_EQ(toHarte(chordAt(triad, 4.0)), "C:maj");
+    EXPECT_EQ(keyName(triad), "C major");
+}
+
+// A DC offset under the music changes nothing: the cadence on a constant
+// +0.3 (a third of full scale) reads as the cadence alone, its chords within
+// the tolerance of the clean synth (90 % of the time alike) and its key the same.
+TEST(Analyzer, ADcOffsetDoesNotChangeTheChords) {
+    const auto audio = synth(cadenceMidi());
+    const Analysis clean = analyseAudio(audio);
+    std::vector<float> offset(audio);
+    for (float& v : offset) v += 0.3f;
+    const Analysis a = analyseAudio(offset);
+    EXPECT_GE(agreement(a, [&clean](double t) { return chordAt(clean, t); }), 0.9);
+    EXPECT_EQ(keyName(a), keyName(clean));
+}
+
 TEST(Analyzer, LabHasOneLinePerSegment) {
     const Analysis a = analyseMidi(cadenceMidi());
     const std::string lab = toLab(a);

@@ -111,6 +111,16 @@ struct AnalysisOptions {
     // no beats and no tempo-curve points, and its time is left out of the
     // surface rhythm's onset count; <= 0: no silence is set apart.
     double beatSilenceSeconds = 4.0;
+    // A piece needs this many pitch classes, each sounding at least
+    // harmonyShare of the strongest one in its energy-weighted treble chroma
+    // over the whole piece, to have a harmony at all: fewer (a lone pitch, an octave,
+    // an open fifth) give no chord and no key. A lone C fits the fifth of F
+    // minor as well as the root of C major, and was read as F minor.
+    int harmonyPitchClasses = 3;
+    double harmonyShare = 0.2;
+    // s: nor has a piece shorter than this. A 10 ms tone's spectrum spreads
+    // over 100 Hz, several semitones, and an A was read as D major in G minor.
+    double harmonyMinSeconds = 0.1;
     BeatLevelConfig beatLevel;
     OnsetBeatConfig onsetBeats;   // our onset beat tracker (audio when onsetBeatsFor*, MIDI performances)
     double maxSpanSeconds = 0.5;  // s: longer inter-beat gaps are cut into spans this long at most
@@ -176,6 +186,9 @@ inline constexpr double kAnalysisLevelRms = 0.03;   // linear, full scale = 1 (-
 // music to bring up: gainForLevel leaves it as it is. So the largest gain is
 // kAnalysisLevelRms / kNoiseFloorRms = 600 (56 dB).
 inline constexpr double kNoiseFloorRms = 5e-5;
+// Hz: extractAudioFeatures takes out a DC offset with a one-pole high-pass
+// here (A0, the lowest note analysed, at 27.5 Hz keeps 98 % of its amplitude).
+inline constexpr double kDcCutoffHz = 5.0;
 // RMS (full scale = 1) of the loud passages of `samples`: over half-second
 // blocks (a last part shorter than half a block joins the one before), the
 // RMS about each block's mean (a DC offset is no loudness), and of those the
