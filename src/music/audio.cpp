@@ -179,6 +179,8 @@ public:
         return m_sndfile ? aubio_source_sndfile_get_channels(m_sndfile.get()) : aubio_source_get_channels(m_generic.get());
     }
     uint_t durationFrames() const { return m_durationFrames; }   // 0: not known
+    // libsndfile only: moves to `frame` (of the file's rate); false when it cannot.
+    bool seek(uint_t frame) { return m_sndfile && aubio_source_sndfile_seek(m_sndfile.get(), frame) == 0; }
     // Up to block->length frames of every channel into `block`; `got` = how many.
     void read(fmat_t* block, uint_t* got) {
         if (m_sndfile) aubio_source_sndfile_do_multi(m_sndfile.get(), block, got);
@@ -534,12 +536,59 @@ struct AudioFileReader::Impl {
     std::size_t expected = 0;
 
     void pullBlock();
+    bool resync();
+    std::size_t pendingSilence = 0;  // frames of a damaged stretch still to give as silence
+    std::size_t damagedParts = 0;    // stretches the decoder lost and found again
+    std::size_t damagedFrames = 0;   // frames (file rate) read as silence there
+    double firstDamage = 0.0;        // s, where the first lost stretch begins
     std::size_t nonFinite = 0;   // NaN or infinite samples read as 0 (over all channels)
     std::size_t decodeErrors = 0;   // blocks whose decoding the decoder reported an error in
 };
 
+// libsndfile gives up on a FLAC or Ogg file at its first damaged frame, and
+// cannot seek from there (neither can libav). A fresh decoder can: the file
+// is opened again at the position reached and a second further on, then a
+// second further while that fails, and the stretch skipped is read as
+// silence, so the rest of the music keeps its time. False when no later
+// position opens (the end of the file is damaged or missing).
+bool AudioFileReader::Impl::resync() {
+    if (!source.isSndfile() || !(info.fileRate > 0.0)) return false;
+    const std::size_t total = source.durationFrames();
+    const auto step = static_cast<std::size_t>(info.fileRate);   // one second
+    constexpr int kMaxTries = 30;
+    std::size_t to = sourceFrames;
+    for (int tries = 0; tries < kMaxTries; ++tries) {
+        to += step;
+        if (to + step / 2 >= total) return false;   // too near the end to matter
+        std::string ignored;
+        Source fresh = Source::open(info.path, 0, true, ignored);
+        if (!fresh.isSndfile() || fresh.channels() != static_cast<uint_t>(info.channels)) return false;
+        const CaptureAubioErrors capture;   // the failed seeks' messages
+        if (!fresh.seek(static_cast<uint_t>(to))) continue;
+        source = std::move(fresh);
+        if (damagedParts++ == 0) firstDamage = static_cast<double>(sourceFrames) / info.fileRate;
+        pendingSilence = to - sourceFrames;
+        damagedFrames += pendingSilence;
+        return true;
+    }
+    return false;
+}
+
 void AudioFileReader::Impl::pullBlock() {
     uint_t got = 0;
+    if (pendingSilence > 0) {
+        got = static_cast<uint_t>(std::min<std::size_t>(pendingSilence, kSourceHop));
+        pendingSilence -= got;
+        std::fill_n(mono.begin(), got, 0.0f);
+        monoPos = 0;
+        monoCount = got;
+        sourceFrames += got;
+        if (resampler) {
+            resampler->push(std::span<const float>(mono.data(), got));
+            monoCount = 0;
+        }
+        return;
+    }
     {
         // A damaged packet makes aubio print a line per packet: counted for
         // the note instead (a bad ADPCM WAV gave 403 lines).
@@ -567,7 +616,10 @@ void AudioFileReader::Impl::pullBlock() {
     monoPos = 0;
     monoCount = got;
     sourceFrames += got;
-    if (got < kSourceHop) sourceDone = true;
+    // Short of the length announced (by over a second): damage, unless no
+    // later part of the file can be read either.
+    const auto second = static_cast<std::size_t>(info.fileRate);
+    if (got < kSourceHop && !(sourceFrames + second < source.durationFrames() && resync())) sourceDone = true;
     if (resampler) {
         resampler->push(std::span<const float>(mono.data(), got));
         monoCount = 0;
@@ -653,6 +705,14 @@ std::string AudioFileReader::truncationNote() const {
                       "using the %.1f s there",
                       got, announced, got);
         note = d.info.path + text;
+    }
+    if (d.damagedParts > 0) {
+        char text[200];
+        std::snprintf(text, sizeof text, "%zu damaged %s from %.1f s on, %.1f s in all, read as silence",
+                      d.damagedParts, d.damagedParts == 1 ? "stretch" : "stretches", d.firstDamage,
+                      static_cast<double>(d.damagedFrames) / d.info.fileRate);
+        note += note.empty() ? d.info.path + ": " : "; ";
+        note += text;
     }
     if (d.decodeErrors > 0) {
         note += note.empty() ? d.info.path + ": " : "; ";

@@ -558,6 +558,45 @@ TEST(AudioFormats, MultichannelFlacIsReadWhole) {
     }
 }
 
+TEST(AudioFormats, ADamagedFlacIsReadPastTheDamage) {
+    // libsndfile stopped at a FLAC file's first damaged frame, and cannot
+    // seek from there: 20 s of a 60 s piece were read. The reader opens the
+    // file again past the damage and reads the stretch lost as silence, so
+    // the rest keeps its time.
+    if (!haveSox()) GTEST_SKIP() << "sox not installed";
+    const fs::path dir = testing::scratchDir("audio_damaged_flac");
+    const fs::path wav = dir / "tone.wav", flac = dir / "tone.flac", damaged = dir / "damaged.flac";
+    // A tone with a little noise, so the FLAC has frames worth damaging.
+    Samples tone = sine(44100, 440.0, 0.5, 20.0);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> hiss(-0.01f, 0.01f);
+    for (float& v : tone) v += hiss(rng);
+    writeWav(wav.string(), interleave({tone, tone}), 2, 44100);
+    ASSERT_TRUE(soxConvert(wav, flac)) << flac;
+    std::string bytes = testing::readFile(flac);
+    ASSERT_GT(bytes.size(), 100000u);
+    for (std::size_t i = bytes.size() / 3; i < bytes.size() / 3 + 2000; ++i) bytes[i] = static_cast<char>(bytes[i] * 7 + 13);
+    std::ofstream(damaged, std::ios::binary) << bytes;
+    std::string note;
+    const Samples out = readAudioFile(damaged.string(), {}, &note);
+    // Tolerance: the resampler's edges, 2 %.
+    EXPECT_NEAR(static_cast<double>(out.size()), 20.0 * kAnalysisRate, 0.02 * kAnalysisRate);
+    EXPECT_NE(note.find("1 damaged stretch from "), std::string::npos) << note;
+    EXPECT_NE(note.find("read as silence"), std::string::npos) << note;
+    EXPECT_EQ(note.find('\n'), std::string::npos) << note;
+    // The last quarter, after the damage, is the tone in its place.
+    const std::size_t from = out.size() * 3 / 4, to = out.size() - out.size() / 20;
+    EXPECT_NEAR(zeroCrossingFrequency(out, kAnalysisRate, from, to), 440.0, 0.5);
+    EXPECT_NEAR(sineAmplitude(out, from, to), 0.5, 0.5 * 0.03);
+    // A FLAC cut short is still read up to the cut, and said to stop there.
+    const fs::path cut = dir / "cut.flac";
+    std::ofstream(cut, std::ios::binary) << testing::readFile(flac).substr(0, bytes.size() / 2);
+    std::string cutNote;
+    const Samples half = readAudioFile(cut.string(), {}, &cutNote);
+    EXPECT_NEAR(static_cast<double>(half.size()), 10.0 * kAnalysisRate, 1.0 * kAnalysisRate);
+    EXPECT_NE(cutNote.find("decoding stops after"), std::string::npos) << cutNote;
+}
+
 TEST(AudioFormats, ATruncatedOggFileHasNoMadeUpLength) {
     // libsndfile cannot tell the length of an Ogg file cut short and aubio
     // turned its "unknown" into 97,000 s: the reader reserved 17 GB for it.

@@ -96,7 +96,9 @@ public:
     // Once read() has returned 0: a one-line note naming the path when the
     // file gave clearly fewer samples than its header announced (over 1 s and
     // 5 % short, which a compressed format's duration estimate is not: a
-    // file cut short, e.g. by an interrupted copy), and when it held NaN or
+    // file cut short, e.g. by an interrupted copy), when stretches of a
+    // FLAC or Ogg file were damaged (the decoder is started again past
+    // them, and they read as silence), and when it held NaN or
     // infinite samples (a float file; they are read as 0); "" otherwise,
     // also before the end.
     std::string truncationNote() const;
