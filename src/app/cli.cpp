@@ -75,7 +75,8 @@ Options:
                    silence of 4 s or more), local_keys, segments [{start,
                    end, chord, key, function, confidence}]; the keys are
                    null where no chord was heard at all (silence, noise,
-                   drums alone), tempo_bpm 0 with no beat
+                   drums alone, a lone pitch or an open fifth), tempo_bpm
+                   0 with no beat
   --online         decode chords causally (as for live music)
   --stream         audio through the streaming analyser, block by block, as
                    live input arrives (16 s windows, decided 0.5 s behind):
