@@ -130,19 +130,33 @@ double medianChordSeconds(const std::vector<AnalysedSegment>& segments) {
     return d[d.size() / 2];
 }
 
-// How many pitch classes hold at least `share` of the strongest one in the
-// piece's treble chroma, summed over the piece with each frame weighted by
-// its energy. Not the bass chroma: each frame's is scaled to its strongest
-// note, so where hardly any bass sounds its noise counts in full (a lone C4
-// showed E and G there).
-int soundingPitchClasses(std::span<const ChromaFrame> frames, double share) {
+// Whether the piece has a harmony to read at all (AnalysisOptions::
+// harmonyPitchClasses): at least that many pitch classes at harmonyShare of
+// the strongest in the treble chroma summed over the piece (each frame
+// weighted by its energy: a melody), or sounding together (each at
+// harmonyShare of the frame's strongest) in frames that carry at least
+// harmonyShare of the energy (chords, or a melody over a drone, whose notes
+// the drone's sum outweighs). Not the bass chroma: each frame's is scaled to
+// its strongest note, so where hardly any bass sounds its noise counts in
+// full (a lone C4 showed E and G there).
+bool hasHarmony(std::span<const ChromaFrame> frames, const AnalysisOptions& o) {
     std::array<double, 12> sum{};
+    double energy = 0.0, together = 0.0;
     for (const auto& fr : frames) {
-        for (std::size_t pc = 0; pc < 12; ++pc) sum[pc] += static_cast<double>(fr.energy) * static_cast<double>(fr.treble[pc]);
+        const auto e = static_cast<double>(fr.energy);
+        const float top = *std::max_element(fr.treble.begin(), fr.treble.end());
+        int sounding = 0;
+        for (std::size_t pc = 0; pc < 12; ++pc) {
+            sum[pc] += e * static_cast<double>(fr.treble[pc]);
+            sounding += top > 0.0f && static_cast<double>(fr.treble[pc]) >= o.harmonyShare * static_cast<double>(top);
+        }
+        energy += e;
+        if (sounding >= o.harmonyPitchClasses) together += e;
     }
     const double strongest = *std::max_element(sum.begin(), sum.end());
-    if (!(strongest > 0.0)) return 0;
-    return static_cast<int>(std::count_if(sum.begin(), sum.end(), [&](double v) { return v >= share * strongest; }));
+    if (!(strongest > 0.0)) return false;
+    const auto inPiece = std::count_if(sum.begin(), sum.end(), [&](double v) { return v >= o.harmonyShare * strongest; });
+    return inPiece >= o.harmonyPitchClasses || together >= o.harmonyShare * energy;
 }
 
 // The options as they apply to these features: exact notes (MIDI) take the
@@ -171,7 +185,7 @@ Analysis analyseFrames(const MusicFeatures& f, const AnalysisOptions& options) {
     if (!a.localKeys.empty()) a.localKeys.back().end = std::min(a.localKeys.back().end, a.duration);
     auto chords = decode(model, f, a.localKeys, o);
     holdChordsThroughRests(chords, o.restHoldSeconds);
-    if (a.duration < o.harmonyMinSeconds || soundingPitchClasses(frames, o.harmonyShare) < o.harmonyPitchClasses) {
+    if (a.duration < o.harmonyMinSeconds || !hasHarmony(frames, o)) {
         // No harmony to read: one N over the piece, and no key.
         a.localKeys.clear();
         chords.assign(1, ChordSegment{0.0, a.duration, Chord{}, 0.0});
@@ -381,6 +395,13 @@ double quartersAt(const MidiFile& midi, double t) {
 // 1.13-3.4, the simple metres 0.46-0.87.
 constexpr double kCompoundRatio = 1.0;
 
+// A file timed in quarter notes has a beat grid, its tempo map's, which is
+// Standard MIDI's 120 BPM where it sets no tempo at all; one timed by SMPTE
+// frames has none unless it sets tempi (a clock, not a metre).
+namespace {
+bool hasBeatGrid(const MidiFile& midi) { return !midi.tempos.empty() || !(midi.ticksPerSecond > 0.0); }
+}  // namespace
+
 bool tempoMapFitsOnsets(const MidiFile& midi) {
     if (midi.notes.size() < 16) return true;
     // A quantised (score) file puts its onsets on a few places of the beat:
@@ -478,7 +499,7 @@ MusicFeatures extractMidiFeatures(const MidiFile& midi) {
             }
         }
     }
-    if (tempoMapFitsOnsets(midi) && !midi.tempos.empty()) {
+    if (tempoMapFitsOnsets(midi) && hasBeatGrid(midi)) {
         // The file's own beat grid: quarter notes through the tempo map.
         const double total = quartersAt(midi, midi.duration);
         std::size_t k = 0;
@@ -716,7 +737,7 @@ Analysis analyseAudio(std::span<const float> samples, const AnalysisOptions& opt
 Analysis analyseMidi(const MidiFile& midi, const AnalysisOptions& options) {
     const MusicFeatures f = extractMidiFeatures(midi);
     // A performance: beats tracked from the onsets, tempo as for audio.
-    if (midi.tempos.empty() || !tempoMapFitsOnsets(midi)) return analyseFeatures(f, options);
+    if (!hasBeatGrid(midi) || !tempoMapFitsOnsets(midi)) return analyseFeatures(f, options);
     Analysis a = analyseFrames(f, options);
     a.beats = f.beats;
     // Tempo from the file's own tempo map: the time-weighted median of the
@@ -737,6 +758,7 @@ Analysis analyseMidi(const MidiFile& midi, const AnalysisOptions& options) {
                 changes.emplace_back(time, qpm);
             }
         }
+        if (changes.empty()) changes.emplace_back(0.0, 60e6 / kMidiDefaultMicrosecondsPerQuarter);   // no tempo event at all
         std::vector<std::pair<double, double>> spans;   // (qpm, seconds)
         for (std::size_t i = 0; i < changes.size(); ++i) {
             const double end = i + 1 < changes.size() ? changes[i + 1].first : std::max(midi.duration, changes[i].first);

@@ -136,6 +136,18 @@ TEST(Analyzer, MidiTempoIsTheDefaultUntilTheFirstTempoEvent) {
     EXPECT_DOUBLE_EQ(b.tempoBpm, 120.0);
     ASSERT_EQ(b.tempoCurve.size(), 1u);
     EXPECT_EQ(b.tempoCurve[0], std::make_pair(0.0, 120.0));
+
+    // A file without any tempo event is at 120 BPM throughout, its beats
+    // the quarters (it was read as a performance: the chords' whole notes
+    // gave 30 BPM, a repeated quarter note 60).
+    MidiFile none = cadenceMidi();
+    none.tempos.clear();
+    const Analysis c = analyseMidi(none);
+    EXPECT_DOUBLE_EQ(c.tempoBpm, 120.0);
+    ASSERT_EQ(c.tempoCurve.size(), 1u);
+    EXPECT_EQ(c.tempoCurve[0], std::make_pair(0.0, 120.0));
+    ASSERT_GE(c.beats.size(), 40u);
+    EXPECT_DOUBLE_EQ(c.beats[1] - c.beats[0], 0.5);
 }
 
 TEST(Analyzer, AudioCadenceGivesChordsAndKey) {
@@ -421,6 +433,34 @@ TEST(Analyzer, WhatHasNoHarmonyHasNoChordAndNoKey) {
     const Analysis triad = analyseMidi(blockChords({{60, 64, 67}}, 4));
     EXPECT_EQ(toHarte(chordAt(triad, 4.0)), "C:maj");
     EXPECT_EQ(keyName(triad), "C major");
+}
+
+// A melody over a drone is music with a key, though the drone outweighs
+// each of its notes many times: a C-G drone in two octaves held 28 s under
+// the C major scale up and down in 1 s notes, through audio and MIDI; and
+// the melody alone. Tolerance: the
+// key exactly; chords (of a drone and a melody, no analyst's reading to
+// hold them to) over at least half the time.
+TEST(Analyzer, AMelodyOverADroneHasAKey) {
+    MidiFile m;
+    m.tempos.push_back({0.0, 0, 500000.0});
+    for (int drone : {48, 55, 60, 67}) m.notes.push_back({0.0, 28.0, drone, 80, 0, 0});
+    const int scale[] = {72, 74, 76, 77, 79, 81, 83, 84, 83, 81, 79, 77, 76, 74};
+    for (int k = 0; k < 28; ++k) m.notes.push_back({k * 1.0, k * 1.0 + 0.95, scale[k % 14], 80, 0, 0});
+    m.duration = 28.0;
+    std::stable_sort(m.notes.begin(), m.notes.end(), [](const MidiNote& a, const MidiNote& b) { return a.start < b.start; });
+    MidiFile alone = m;   // and the melody alone
+    std::erase_if(alone.notes, [](const MidiNote& n) { return n.end - n.start > 1.0; });
+    for (const auto* piece : {&m, &alone}) {
+        for (const bool audio : {false, true}) {
+            const std::string what = std::string(piece == &m ? "drone, " : "melody alone, ") + (audio ? "audio" : "MIDI");
+            const Analysis a = audio ? analyseAudio(synth(*piece)) : analyseMidi(*piece);
+            EXPECT_EQ(keyName(a), "C major") << what;
+            double chords = 0.0;
+            for (const auto& s : a.segments) chords += s.chord.isNoChord() ? 0.0 : s.end - s.start;
+            EXPECT_GE(chords, 14.0) << what;
+        }
+    }
 }
 
 // A DC offset under the music changes nothing: the cadence on a constant

@@ -111,11 +111,13 @@ struct AnalysisOptions {
     // no beats and no tempo-curve points, and its time is left out of the
     // surface rhythm's onset count; <= 0: no silence is set apart.
     double beatSilenceSeconds = 4.0;
-    // A piece needs this many pitch classes, each sounding at least
-    // harmonyShare of the strongest one in its energy-weighted treble chroma
-    // over the whole piece, to have a harmony at all: fewer (a lone pitch, an octave,
-    // an open fifth) give no chord and no key. A lone C fits the fifth of F
-    // minor as well as the root of C major, and was read as F minor.
+    // A piece needs this many pitch classes to have a harmony at all, each
+    // at harmonyShare of the strongest one, in its treble chroma summed over
+    // the piece (a melody) or together in frames that carry harmonyShare of
+    // its energy (chords; a melody over a drone, which outweighs each of its
+    // notes in the sum). Less (a lone pitch, an octave, an open fifth) gives
+    // no chord and no key. A lone C fits the fifth of F minor as well as the
+    // root of C major, and was read as F minor.
     int harmonyPitchClasses = 3;
     double harmonyShare = 0.2;
     // s: nor has a piece shorter than this. A 10 ms tone's spectrum spreads
