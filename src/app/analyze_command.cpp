@@ -172,9 +172,11 @@ int runAnalyze(const AnalyzeOptions& o) {
     // With no --lab or --json the chords go to stdout, to be piped or saved,
     // and the summary to stderr, so the two do not mix.
     const bool labToStdout = !o.lab && !o.json;
-    std::fprintf(labToStdout ? stderr : reportStream(), "%s: %s, %s, %zu chord segments, %.1f s analysed in %.2f s (%.0fx real time)\n",
-                 o.path.c_str(), music::keyName(analysis).c_str(), music::tempoName(analysis).c_str(), analysis.segments.size(),
-                 analysis.duration, wall, wall > 0.0 ? analysis.duration / wall : 0.0);
+    const std::size_t segments = analysis.segments.size();
+    std::fprintf(labToStdout ? stderr : reportStream(), "%s: %s, %s, %zu chord %s, %.*f s analysed in %.2f s (%.0fx real time)\n",
+                 o.path.c_str(), music::keyName(analysis).c_str(), music::tempoName(analysis).c_str(), segments,
+                 segments == 1 ? "segment" : "segments", analysis.duration < 1.0 ? 2 : 1, analysis.duration, wall,
+                 wall > 0.0 ? analysis.duration / wall : 0.0);
     if (labToStdout) std::fputs(music::toLab(analysis).c_str(), stdout);
     return 0;
 }
