@@ -201,9 +201,10 @@ int runRender(const RenderOptions& o) {
     canvas::writePng(out, run.simulation().canvas().toImage(), musicRunMetadata(run, music));
     if (trace) trace->commit();
     if (video) video->commit();
-    std::fprintf(reportStream(), "%s: %s, %s, %zu chord changes\n", music.title.c_str(),
-                music::keyName(music.analysis).c_str(), music::tempoName(music.analysis).c_str(),
-                run.painter().events().size());
+    const std::size_t changes = run.painter().events().size();
+    std::fprintf(reportStream(), "%s: %s, %s, %zu chord %s\n", music.title.c_str(),
+                music::keyName(music.analysis).c_str(), music::tempoName(music.analysis).c_str(), changes,
+                changes == 1 ? "change" : "changes");
     std::fprintf(reportStream(), "wrote %s (%dx%d px, %zu robots, %.1f s of music painted in %.2f s, %.0fx real time; %.2f s in all)\n",
                 std::filesystem::absolute(out).c_str(), spec.widthPx, spec.heightPx, scenario.robots.size(),
                 run.time(), paintWall, paintWall > 0.0 ? run.time() / paintWall : 0.0, wall);
