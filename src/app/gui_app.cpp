@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 
 namespace swarmpaint::app {
@@ -141,11 +142,18 @@ void GuiApp::pollMusicLoad() {
         failed = true;
     }
     if (failed && m_kiosk) {
-        // Skip the piece; give up only when none of the playlist plays.
+        // Skip the piece (and tell the operator's log); when none of the
+        // playlist plays, wait and try it all again (a network share or a
+        // USB stick may come back), rather than loop or stop for good.
+        std::fprintf(stderr, "swarmpaint: kiosk: skipped: %s\n", m_state.message.c_str());
         if (++m_kioskFailures >= m_kiosk->playlist.size()) {
             m_kioskGaveUp = true;
+            m_kioskWaited = 0.0;
+            char retry[64];
+            std::snprintf(retry, sizeof retry, "; trying again in %.0f s", kKioskRetrySeconds);
             m_state.message = "kiosk: none of the " + std::to_string(m_kiosk->playlist.size()) +
-                              " pieces could be played (last: " + m_state.message + ")";
+                              " pieces could be played (last: " + m_state.message + ")" + retry;
+            std::fprintf(stderr, "swarmpaint: %s\n", m_state.message.c_str());
         } else {
             kioskNext();
         }
@@ -159,6 +167,9 @@ void GuiApp::setKiosk(KioskOptions options) {
     if (!std::filesystem::is_directory(options.saveDir, ec)) {
         throw InputError(options.saveDir.string(), "", "cannot make the folder for the kiosk's paintings");
     }
+    // Numbered on from the paintings already there: a kiosk restarted each
+    // morning keeps the days before.
+    m_kioskNumber = lastKioskNumber(options.saveDir);
     m_kiosk = std::move(options);
     m_kioskIndex = 0;
     m_kioskStarted = false;
@@ -172,7 +183,15 @@ void GuiApp::kioskNext() {
 }
 
 void GuiApp::kioskFrame(double wallSeconds) {
-    if (!m_kiosk || m_kioskGaveUp || m_loader.busy() || !m_pendingMusic.empty()) return;
+    if (!m_kiosk || m_loader.busy() || !m_pendingMusic.empty()) return;
+    if (m_kioskGaveUp) {
+        m_kioskWaited += wallSeconds;
+        if (m_kioskWaited < kKioskRetrySeconds) return;
+        m_kioskGaveUp = false;
+        m_kioskFailures = 0;
+        kioskNext();
+        return;
+    }
     if (!m_kioskStarted) {
         m_kioskStarted = true;
         requestMusic(m_kiosk->playlist[m_kioskIndex]);
@@ -181,9 +200,14 @@ void GuiApp::kioskFrame(double wallSeconds) {
     if (!m_player || !m_music || !m_player->finished()) return;
     if (!m_kioskSaved) {
         // The piece has ended: keep the painting before anything else happens to it.
-        const auto path = m_kiosk->saveDir / kioskPaintingName(m_kioskPaintings + 1, m_music->path);
+        std::filesystem::path path;
+        std::error_code ec;
+        do {   // never over a painting already there (another program may have put one)
+            path = m_kiosk->saveDir / kioskPaintingName(++m_kioskNumber, m_music->path);
+        } while (std::filesystem::exists(path, ec));
         m_state.message = m_session.apply({.kind = Command::Kind::Save, .text = path.string()});
         if (m_state.message.rfind("saved", 0) == 0) ++m_kioskPaintings;
+        std::fprintf(stderr, "swarmpaint: kiosk: %s\n", m_state.message.c_str());
         m_kioskSaved = true;
         m_kioskShown = 0.0;
         return;

@@ -98,10 +98,12 @@ private:
     std::optional<KioskOptions> m_kiosk;
     std::size_t m_kioskIndex = 0;      // the piece playing or loading
     int m_kioskPaintings = 0;          // paintings saved so far
+    int m_kioskNumber = 0;             // the number the last painting was named with (on from an earlier run's)
     std::size_t m_kioskFailures = 0;   // pieces in a row that could not be played
     bool m_kioskStarted = false;
     bool m_kioskSaved = false;         // the piece playing has been saved
-    bool m_kioskGaveUp = false;
+    bool m_kioskGaveUp = false;        // no piece played: waiting kKioskRetrySeconds to try again
+    double m_kioskWaited = 0.0;        // s of wall time since it gave up
     double m_kioskShown = 0.0;         // s the finished painting has been on show
 };
 

@@ -42,4 +42,19 @@ std::string kioskPaintingName(int number, const std::string& musicPath) {
     return prefix + std::filesystem::path(musicPath).stem().string() + ".png";
 }
 
+int lastKioskNumber(const std::filesystem::path& folder) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    int last = 0;
+    for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (!name.ends_with(".png")) continue;
+        std::size_t digits = 0;
+        while (digits < name.size() && std::isdigit(static_cast<unsigned char>(name[digits]))) ++digits;
+        if (digits == 0 || digits > 9 || digits >= name.size() || name[digits] != '-') continue;
+        last = std::max(last, std::stoi(name.substr(0, digits)));
+    }
+    return last;
+}
+
 }  // namespace swarmpaint::app

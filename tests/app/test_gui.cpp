@@ -501,6 +501,27 @@ TEST(GuiKiosk, PlaysThePlaylistSavesEachPaintingAndSkipsBrokenPieces) {
     const auto first = canvas::readPng((k.saveDir / "0001-a.png").string());
     EXPECT_EQ(first.width, ui.session().sim().canvas().spec().widthPx);
 
+    // A kiosk started again on the same folder numbers on from the last
+    // painting there and leaves the earlier ones as they were (a restart
+    // each morning had written over the days before).
+    EXPECT_EQ(app::lastKioskNumber(k.saveDir), 3);
+    const std::string firstBytes = swarmpaint::testing::readFile(k.saveDir / "0001-a.png");
+    {
+        std::ofstream(k.saveDir / "notes.png") << "x";      // not a kiosk name: not counted
+        std::ofstream(k.saveDir / "12-x.txt") << "x";       // not a PNG: not counted
+    }
+    app::HeadlessUi again(shortScenario(), kWidth, kHeight, false);
+    again.setKiosk(k);
+    const auto restart = std::chrono::steady_clock::now();
+    while (again.kioskPaintings() < 1 && std::chrono::steady_clock::now() - restart < std::chrono::seconds(60)) {
+        again.frame(1.0 / 60.0);
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    EXPECT_TRUE(std::filesystem::exists(k.saveDir / "0004-a.png"));
+    EXPECT_EQ(swarmpaint::testing::readFile(k.saveDir / "0001-a.png"), firstBytes);
+    EXPECT_EQ(app::lastKioskNumber(k.saveDir), 4);
+    EXPECT_EQ(app::lastKioskNumber(dir / "no-such-folder"), 0);
+
     app::HeadlessUi broken(shortScenario(), kWidth, kHeight, false);
     app::KioskOptions nothing;
     nothing.playlist = {(dir / "b.mid").string(), (dir / "missing.mid").string()};
@@ -512,7 +533,17 @@ TEST(GuiKiosk, PlaysThePlaylistSavesEachPaintingAndSkipsBrokenPieces) {
     }
     EXPECT_NE(broken.state().message.find("kiosk: none of the 2 pieces could be played"), std::string::npos)
         << broken.state().message;
+    EXPECT_NE(broken.state().message.find("trying again in 60 s"), std::string::npos) << broken.state().message;
     EXPECT_EQ(broken.kioskPaintings(), 0);
+    // After the wait it tries again: a piece that has become readable plays.
+    piece("b.mid", {62, 65, 69});
+    broken.frame(app::kKioskRetrySeconds + 1.0);
+    const auto retry = std::chrono::steady_clock::now();
+    while (broken.kioskPaintings() < 1 && std::chrono::steady_clock::now() - retry < std::chrono::seconds(60)) {
+        broken.frame(1.0 / 60.0);
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    EXPECT_EQ(broken.kioskPaintings(), 1) << broken.state().message;
     EXPECT_THROW(app::musicFilesIn(dir / "none"), InputError);   // a folder without music
 }
 
