@@ -195,6 +195,7 @@ Options:
   --seconds S         simulated seconds before the picture (default 10)
   --size WxH          window size in pixels (default 1280x800; 200-8192 a side)
   --music FILE        paint a piece of music (audio or MIDI): the picture after S seconds of it
+                      (at most its length: the window stops painting where the music ends)
   --bench-frames N    then draw N running frames and print frames per second
 )";
 

@@ -256,8 +256,15 @@ int runScreenshot(const ScreenshotOptions& o) {
     if (o.music) inputs.push_back({"the music", *o.music});
     checkOutputs(inputs, {{"--out", o.out, ".png"}});
     HeadlessUi ui(std::move(scenario), o.width, o.height, true);
-    if (o.music) ui.openMusic(*o.music);
-    ui.session().runUntil(o.seconds);
+    double seconds = o.seconds;
+    if (o.music) {
+        ui.openMusic(*o.music);
+        // The window paints as the music plays and stops at its end: so
+        // does its screenshot (as render does).
+        ui.frame(0.0);
+        seconds = std::min(seconds, ui.state().music.durationSeconds);
+    }
+    ui.session().runUntil(seconds);
     ui.seekMusic(ui.session().sim().time());
     // ImGui sizes new windows over their first frames; three frames settle the layout.
     for (int i = 0; i < 3; ++i) ui.frame(0.0);

@@ -12,6 +12,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <string>
 
 namespace {
 
@@ -95,6 +96,24 @@ TEST(Gl, ScreenshotCommandWithoutADisplay) {
     // No layout file in the working directory, nor in the config folder (screenshots read no settings).
     EXPECT_FALSE(fs::exists(dir / "imgui.ini"));
     EXPECT_FALSE(fs::exists(dir / "xdg"));
+}
+
+// A screenshot asked for after the music's end shows the window where it
+// stops painting, at the music's end (it had gone on painting the last chord
+// for as long as --seconds said, which the window never shows).
+TEST(Gl, ScreenshotCommandStopsWithTheMusic) {
+    const auto dir = swarmpaint::testing::scratchDir("gl-screenshot-music-end");
+    const std::string music = (std::filesystem::path(SWARMPAINT_TEST_SOURCE_DIR) / ".." / "assets" / "music" / "lament-a-minor.mid").string();
+    const auto r = swarmpaint::testing::runCommand("'" SWARMPAINT_EXE "' screenshot --music '" + music +
+                                                       "' --seconds 1000 --size 640x400 --out ui.png",
+                                                   dir, "env -u DISPLAY -u WAYLAND_DISPLAY XDG_CONFIG_HOME='" + dir.string() + "/xdg'");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto at = r.out.find("window after ");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    const double simulated = std::stod(r.out.substr(at + 13));
+    // The piece lasts 74 s with its last notes' release: well under 1000.
+    EXPECT_GT(simulated, 60.0) << r.out;
+    EXPECT_LT(simulated, 90.0) << r.out;
 }
 
 }  // namespace
