@@ -10,6 +10,18 @@
 
 namespace swarmpaint::app {
 
+std::string unusedPath(const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (path.empty() || !fs::exists(path, ec)) return path;
+    const fs::path p(path);
+    for (int n = 2; n < 100000; ++n) {
+        fs::path candidate = p.parent_path() / (p.stem().string() + "-" + std::to_string(n) + p.extension().string());
+        if (!fs::exists(candidate, ec)) return candidate.string();
+    }
+    return path;
+}
+
 void centreAt(coverage::DensityField& field, const Vec2& centre) {
     const auto now = coverage::massCentre(field);
     if (!now) return;

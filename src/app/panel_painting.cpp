@@ -57,7 +57,7 @@ void drawPaintingPanel(PanelContext& ctx) {
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 80.0f);
     ImGui::InputText("##savepath", &p.savePath);
     ImGui::SameLine();
-    if (ImGui::Button("Save PNG")) ctx.push({.kind = Command::Kind::Save, .text = p.savePath});
+    if (ImGui::Button("Save PNG")) ctx.push({.kind = Command::Kind::Save, .text = unusedPath(p.savePath)});
     ctx.record("save");
 }
 

@@ -245,6 +245,31 @@ TEST(GuiInteraction, PanelsRunWithoutAGpuAndButtonsWork) {
     EXPECT_EQ(ui.state().swarm.equipment.size(), 12u);
 }
 
+// Save PNG twice keeps both paintings: the second goes to painting-2.png
+// (it wrote over the first without a word).
+TEST(GuiInteraction, SavePngNeverWritesOverAnEarlierPainting) {
+    const auto dir = swarmpaint::testing::scratchDir("gui-save-twice");
+    HeadlessUi ui(shortScenario(), kWidth, kHeight, false);
+    ui.state().painting.savePath = (dir / "painting.png").string();
+    ui.frame(0.0);
+    const app::ScreenPoint save = ui.widgets().at("save").centre();
+    auto click = [&] {
+        ui.frame(0.0, at(save, false));
+        ui.frame(0.0, at(save, true));
+        ui.frame(0.0, at(save, false));
+    };
+    click();
+    ASSERT_TRUE(std::filesystem::exists(dir / "painting.png")) << ui.state().message;
+    const std::string first = swarmpaint::testing::readFile(dir / "painting.png");
+    ui.frame(0.5);   // the robots paint on
+    click();
+    EXPECT_TRUE(std::filesystem::exists(dir / "painting-2.png")) << ui.state().message;
+    EXPECT_EQ(swarmpaint::testing::readFile(dir / "painting.png"), first);
+    EXPECT_NE(ui.state().message.find("painting-2.png"), std::string::npos) << ui.state().message;
+    EXPECT_EQ(app::unusedPath((dir / "painting.png").string()), (dir / "painting-3.png").string());
+    EXPECT_EQ(app::unusedPath((dir / "new.png").string()), (dir / "new.png").string());
+}
+
 }  // namespace
 
 // Settings and layout paths (a private header of src/app).

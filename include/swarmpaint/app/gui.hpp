@@ -151,6 +151,11 @@ void centreAt(coverage::DensityField& field, const Vec2& centre);
 // The same on a copy.
 coverage::DensityField centredAt(const coverage::DensityField& field, const Vec2& centre);
 
+// `path`, or when a file is there already the first of "stem-2.ext",
+// "stem-3.ext", ... that is not: the Save PNG button never writes over an
+// earlier painting.
+std::string unusedPath(const std::string& path);
+
 class GuiSession {
 public:
     // `scenario` as loaded (its setup already applied); throws InputError if invalid.
