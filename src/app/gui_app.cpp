@@ -55,7 +55,14 @@ bool GuiApp::applyMusicCommand(const Command& c) {
         }
         return true;
     case Kind::PlayPause:
-        if (m_player) m_player->playing() ? m_player->pause() : m_player->play();
+        if (!m_player) return true;
+        if (m_player->playing()) {
+            m_player->pause();
+        } else {
+            // Play after the end plays the piece again (not while it is analysed live).
+            if (m_player->finished() && !m_liveAnalysis) m_player->seek(0.0);
+            m_player->play();
+        }
         return true;
     case Kind::SeekMusic:
         if (m_liveAnalysis) {
@@ -278,6 +285,11 @@ void GuiApp::syncMusic() {
         m.loadProgress = m_loader.progress();
     }
     m.loaded = m_player != nullptr && m_music.has_value();
+    if (m.loaded && m_player->playing() && m_player->finished()) {
+        // The end of the piece: it no longer plays, and the status says so.
+        m_player->pause();
+        if (m_state.message.rfind("playing ", 0) == 0) m_state.message = "finished " + m_music->path;
+    }
     m.playing = m.loaded && m_player->playing();
     m.positionSeconds = m.loaded ? m_player->position() : 0.0;
     m.durationSeconds = m.loaded ? m_player->duration() : 0.0;

@@ -464,6 +464,33 @@ TEST(GuiMusic, AClickHoldsThePaintersCentre) {
     EXPECT_FALSE(ui.session().painter()->state().centreHeld);
 }
 
+// At the end of the piece the window stops saying it plays: the button
+// reads Play and the status "finished" (they had said Pause and "playing"),
+// and Play then plays the piece again from its start.
+TEST(GuiMusic, ThePieceEndsAndPlayPlaysItAgain) {
+    app::HeadlessUi ui(shortScenario(), kWidth, kHeight, false);
+    ui.openMusic(demoMusic());
+    ui.state().message = "playing " + demoMusic();
+    ui.frame(0.0);
+    const double duration = ui.state().music.durationSeconds;
+    ASSERT_GT(duration, 1.0);
+    const app::ScreenPoint play = ui.widgets().at("play music").centre();
+    auto click = [&] {
+        ui.frame(0.0, at(play, false));
+        ui.frame(0.0, at(play, true));
+        ui.frame(0.0, at(play, false));
+    };
+    click();
+    ASSERT_TRUE(ui.state().music.playing);
+    ui.seekMusic(duration);   // to the end
+    ui.frame(0.0);
+    EXPECT_FALSE(ui.state().music.playing);
+    EXPECT_EQ(ui.state().message.rfind("finished ", 0), 0u) << ui.state().message;
+    click();
+    EXPECT_TRUE(ui.state().music.playing);
+    EXPECT_LT(ui.state().music.positionSeconds, 1.0);
+}
+
 TEST(GuiMusic, DroppedMusicLoadsOnAWorkerThread) {
     app::HeadlessUi ui(shortScenario(), kWidth, kHeight, false);
     ui.frame(0.0);
