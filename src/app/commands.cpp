@@ -62,8 +62,9 @@ int runSimulate(const SimulateOptions& o) {
     canvas::writePng(out, simulation.canvas().toImage(), sim::runMetadata(simulation));
     if (trace) trace->commit();
     const auto& spec = simulation.canvas().spec();
-    std::fprintf(reportStream(), "wrote %s (%dx%d px, %zu robots, %.1f s simulated in %.2f s, %.0fx real time)\n",
+    std::fprintf(reportStream(), "wrote %s (%dx%d px, %zu %s, %.1f s simulated in %.2f s, %.0fx real time)\n",
                 std::filesystem::absolute(out).c_str(), spec.widthPx, spec.heightPx, scenario.robots.size(),
+                scenario.robots.size() == 1 ? "robot" : "robots",
                 simulation.time(), wall, wall > 0.0 ? simulation.time() / wall : 0.0);
     if (o.trace) std::fprintf(reportStream(), "wrote %s\n", std::filesystem::absolute(*o.trace).c_str());
     return 0;

@@ -229,7 +229,7 @@ int runGui(const GuiOptions& o) {
         settings.savePath = app.state().painting.savePath;
         settings.speed = app.session().speed();
         if (fullScreen == nullptr) glfwGetWindowSize(window, &settings.windowWidth, &settings.windowHeight);
-        if (app.kiosk()) std::printf("kiosk: %d paintings saved\n", app.kioskPaintings());
+        if (app.kiosk()) std::printf("kiosk: %d %s saved\n", app.kioskPaintings(), app.kioskPaintings() == 1 ? "painting" : "paintings");
     } catch (...) {
         g_dropTarget = nullptr;
         ImGui_ImplGlfw_Shutdown();

@@ -174,7 +174,7 @@ std::string GuiSession::apply(const Command& c) {
             return std::string("swarm: ") + e.what();
         }
         rebuild();
-        return std::to_string(c.equipment.size()) + " robots: a new swarm and canvas";
+        return std::to_string(c.equipment.size()) + (c.equipment.size() == 1 ? " robot" : " robots") + ": a new swarm and canvas";
     }
     case Kind::PressCentre:
         m_pressed = true;

@@ -205,8 +205,9 @@ int runRender(const RenderOptions& o) {
     std::fprintf(reportStream(), "%s: %s, %s, %zu chord %s\n", music.title.c_str(),
                 music::keyName(music.analysis).c_str(), music::tempoName(music.analysis).c_str(), changes,
                 changes == 1 ? "change" : "changes");
-    std::fprintf(reportStream(), "wrote %s (%dx%d px, %zu robots, %.1f s of music painted in %.2f s, %.0fx real time; %.2f s in all)\n",
+    std::fprintf(reportStream(), "wrote %s (%dx%d px, %zu %s, %.1f s of music painted in %.2f s, %.0fx real time; %.2f s in all)\n",
                 std::filesystem::absolute(out).c_str(), spec.widthPx, spec.heightPx, scenario.robots.size(),
+                scenario.robots.size() == 1 ? "robot" : "robots",
                 run.time(), paintWall, paintWall > 0.0 ? run.time() / paintWall : 0.0, wall);
     if (o.trace) std::fprintf(reportStream(), "wrote %s\n", std::filesystem::absolute(*o.trace).c_str());
     if (video) {
