@@ -15,6 +15,8 @@ namespace swarmpaint::sim {
 namespace {
 
 constexpr double kMaxDt = 0.1;          // seconds; coarser steps make the trails polygonal
+constexpr double kMinDt = 1e-4;         // seconds; finer steps draw nothing finer (a trail moves ~0.1 mm a step) and a run never ends
+constexpr double kMaxWeight = 1e6;      // a density's K; larger overflows the coverage sums and says nothing more
 constexpr double kMaxDuration = kMaxDurationSeconds;
 constexpr int kMinPixels = 16;
 constexpr int kMaxPixels = 8192;
@@ -40,7 +42,7 @@ coverage::Gaussian readGaussian(ObjectReader& r, const std::string& file) {
         }
     }
     g.weight = r.number("K", 1.0);
-    if (g.weight < 0.0) r.fail("K", "must be >= 0, got " + fmt(g.weight));
+    if (!(g.weight >= 0.0 && g.weight <= kMaxWeight)) r.fail("K", "must be >= 0 and <= " + fmt(kMaxWeight) + ", got " + fmt(g.weight));
     return g;
 }
 
@@ -220,7 +222,9 @@ Scenario parseScenario(const std::string& jsonText, const std::string& displayNa
     s.paintRate = r.number("paint_rate", s.paintRate);
     if (s.paintRate < 0.0) r.fail("paint_rate", "must be >= 0 (optical density per second), got " + fmt(s.paintRate));
     s.dt = r.number("dt", s.dt);
-    if (s.dt <= 0.0 || s.dt > kMaxDt) r.fail("dt", "must be > 0 and <= " + fmt(kMaxDt) + " seconds, got " + fmt(s.dt));
+    if (!(s.dt >= kMinDt && s.dt <= kMaxDt)) {
+        r.fail("dt", "must be >= " + fmt(kMinDt) + " and <= " + fmt(kMaxDt) + " seconds, got " + fmt(s.dt));
+    }
     s.duration = r.number("duration_s", s.duration);
     if (!(s.duration > 0.0 && s.duration <= kMaxDuration)) {
         r.fail("duration_s", "must be > 0 and <= " + fmt(kMaxDuration) + " seconds (a day), got " + fmt(s.duration));

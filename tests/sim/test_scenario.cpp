@@ -166,7 +166,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"sigma short", "{" CANVAS "," ROBOT R"(, "densities": [{"pigment": "C", "mean": [5, 5], "sigma": [1]}]})",
                 "densities[0].sigma: expected an array of two numbers"},
         BadCase{"negative K", "{" CANVAS "," ROBOT R"(, "densities": [{"pigment": "C", "mean": [5, 5], "sigma": [1, 1], "K": -2}]})",
-                "densities[0].K: must be >= 0"},
+                "densities[0].K: must be >= 0 and <= 1e+06"},
         BadCase{"bad pigment", "{" CANVAS "," ROBOT R"(, "densities": [{"pigment": "R", "mean": [5, 5], "sigma": [1, 1]}]})",
                 "densities[0].pigment"},
         BadCase{"keyframes back in time", "{" CANVAS "," ROBOT R"(, "densities": [{"pigment": "C", "keyframes": [
@@ -175,7 +175,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"L zero", "{" CANVAS "," ROBOT "," DENSITY R"(, "L": 0})", "L: must be > 0"},
         BadCase{"L negative", "{" CANVAS "," ROBOT "," DENSITY R"(, "L": -1})", "L: must be > 0"},
         BadCase{"w negative", "{" CANVAS "," ROBOT "," DENSITY R"(, "trail_width": -1})", "trail_width: must be >= 0"},
-        BadCase{"dt zero", "{" CANVAS "," ROBOT "," DENSITY R"(, "dt": 0})", "dt: must be > 0"},
+        BadCase{"dt zero", "{" CANVAS "," ROBOT "," DENSITY R"(, "dt": 0})", "dt: must be >= 0.0001"},
+        // A nanosecond step ran for ever at 0 % (a second of painting is a billion steps).
+        BadCase{"dt tiny", "{" CANVAS "," ROBOT "," DENSITY R"(, "dt": 1e-9})", "dt: must be >= 0.0001 and <= 0.1"},
+        // K = 1.7e308 overflowed the coverage sums: every robot's pose NaN, a blank PNG, exit 0.
+        BadCase{"K huge", "{" CANVAS "," ROBOT R"(, "densities": [{"pigment": "C", "mean": [5, 5], "sigma": [1, 1], "K": 1.7e308}]})",
+                "densities[0].K: must be >= 0 and <= 1e+06"},
         BadCase{"robot pigments", "{" CANVAS R"(, "robots": [{"x": 1, "y": 1, "pigments": "CX"}], )" DENSITY "}",
                 "robots[0].pigments"},
         BadCase{"robot missing y", "{" CANVAS R"(, "robots": [{"x": 1, "pigments": "C"}], )" DENSITY "}",
