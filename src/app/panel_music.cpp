@@ -143,6 +143,15 @@ void drawMusicPanel(PanelContext& ctx) {
         ImGui::SameLine();
         ImGui::TextUnformatted(e.name.c_str());
     }
+    // Rows held for the emotions a chord lacks (Table II gives each function
+    // three, none for N), so the panels below do not jump as chords change
+    // under the pointer of an artist reaching for them.
+    constexpr std::size_t kEmotionRows = 3;
+    for (std::size_t row = m.emotions.size(); row < kEmotionRows; ++row) {
+        ImGui::Dummy(ImVec2(14, 14));
+        ImGui::SameLine();
+        ImGui::TextUnformatted(" ");
+    }
     ImGui::EndGroup();
     drawTimeline(ctx, m);
 }

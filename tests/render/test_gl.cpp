@@ -47,6 +47,7 @@ TEST(Gl, MusicWindowMatchesGolden) {
     ui.session().runUntil(4.0);
     ui.seekMusic(4.0);
     ui.state().message.clear();   // it names the file's absolute path, which depends on the checkout
+    ui.state().music.audioPath.clear();   // so does the Open field
     for (int i = 0; i < 3; ++i) ui.frame(0.0);
     EXPECT_TRUE(swarmpaint::testing::matchesGolden(ui.screenshot(), "gui_music", 24, 0.01));
 }
