@@ -3,6 +3,9 @@
 
 #include <imgui_stdlib.h>
 
+#include <cmath>
+#include <cstdio>
+
 namespace swarmpaint::app {
 
 void drawPaintingPanel(PanelContext& ctx) {
@@ -10,12 +13,22 @@ void drawPaintingPanel(PanelContext& ctx) {
     if (!ImGui::CollapsingHeader("Painting", ImGuiTreeNodeFlags_DefaultOpen)) return;
 
     // L: 0.2-10 m on a log scale (the paper's 1, 3 and 5 sit in the middle).
+    // With music the tempo scales the L set here: the slider says what the
+    // robots then use, so its number is not mistaken for theirs.
     const double lMin = 0.2, lMax = 10.0;
-    if (ImGui::SliderScalar("L (m)", ImGuiDataType_Double, &p.L, &lMin, &lMax, "%.2f", ImGuiSliderFlags_Logarithmic)) {
+    const double used = ctx.session.sim().scenario().L;   // m
+    const bool scaled = ctx.session.painter() != nullptr && std::abs(used - p.L) > 0.005 * p.L;
+    char format[64] = "%.2f";
+    if (scaled) std::snprintf(format, sizeof format, "%%.2f  (x tempo: %.2f)", used);
+    if (ImGui::SliderScalar("L (m)", ImGuiDataType_Double, &p.L, &lMin, &lMax, format, ImGuiSliderFlags_Logarithmic)) {
         ctx.push({.kind = Command::Kind::SetL, .value = p.L});
     }
     ctx.record("L");
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("look-ahead L: turn rate = (1/L) x sideways speed; small L turns sharply");
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip(scaled ? "look-ahead L: turn rate = (1/L) x sideways speed; small L turns sharply.\n"
+                                   "The music's tempo scales it: the robots use the L in brackets."
+                                 : "look-ahead L: turn rate = (1/L) x sideways speed; small L turns sharply");
+    }
     const double wMin = 0.0, wMax = 40.0;
     if (ImGui::SliderScalar("w", ImGuiDataType_Double, &p.trailWidth, &wMin, &wMax, "%.1f")) {
         ctx.push({.kind = Command::Kind::SetTrailWidth, .value = p.trailWidth});
