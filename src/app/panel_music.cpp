@@ -125,6 +125,12 @@ void drawMusicPanel(PanelContext& ctx) {
         return;
     }
 
+    // The reading below is what is being painted; while the painting is
+    // paused and the music plays on, that is the last chord painted.
+    if (ctx.session.paused() && m.playing) {
+        ImGui::TextDisabled("painting paused: the last chord painted (Run or Space)");
+    }
+
     // Now: the chord wheel at the left, the reading of the chord at the right.
     const float wheel = 120.0f;
     ImGui::BeginGroup();
