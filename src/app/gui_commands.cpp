@@ -126,6 +126,15 @@ int runGui(const GuiOptions& o) {
             windowWidth = mode->width;
             windowHeight = mode->height;
         }
+    } else if (GLFWmonitor* screen = glfwGetPrimaryMonitor()) {
+        // A size saved on a larger screen (or typed into the settings) is
+        // cut to this one's work area: no control may open off-screen.
+        int x = 0, y = 0, w = 0, h = 0;
+        glfwGetMonitorWorkarea(screen, &x, &y, &w, &h);
+        if (w >= 320 && h >= 240) {
+            windowWidth = std::min(windowWidth, w);
+            windowHeight = std::min(windowHeight, h);
+        }
     }
     GLFWwindow* window = glfwCreateWindow(windowWidth, windowHeight, "swarmpaint", fullScreen, nullptr);
     if (window == nullptr) {
@@ -139,6 +148,9 @@ int runGui(const GuiOptions& o) {
     int exitCode = 0;
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
+    // Panels move only by their title bars: two quick clicks on a panel's
+    // empty space had dragged the controls half off the screen.
+    io.ConfigWindowsMoveFromTitleBarOnly = true;
     // The layout goes to the config folder, never imgui.ini in the working directory.
     std::string iniPath;
     // A kiosk's full-screen canvas is not the artist's layout: it is not saved.

@@ -38,6 +38,9 @@ HeadlessUi::HeadlessUi(sim::Scenario scenario, int width, int height, bool gpu) 
     ImGui::SetCurrentContext(m_impl->imgui);
     ImGuiIO& io = ImGui::GetIO();
     // No settings file: every headless window starts from the default layout.
+    // Panels move only by their title bars: two quick clicks on a panel's
+    // empty space had dragged the controls half off the screen.
+    io.ConfigWindowsMoveFromTitleBarOnly = true;
     io.IniFilename = nullptr;
     io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
     ImGui::StyleColorsDark();
