@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <numbers>
 
@@ -206,7 +207,11 @@ Scenario parseScenario(const std::string& jsonText, const std::string& displayNa
         // A relative setup path is read from the scenario's own folder.
         std::filesystem::path p(setup->get<std::string>());
         if (p.is_relative()) p = std::filesystem::path(file).parent_path() / p;
-        preset = loadSetupFile(p.string());
+        try {
+            preset = loadSetupFile(p.string());
+        } catch (const InputError& e) {
+            r.fail("setup", e.what());   // the scenario and its field, then the setup file's own error
+        }
     } else {
         preset = loadSetup(static_cast<int>(readInteger(*setup, file, "setup", 1, 13)));
     }
@@ -253,8 +258,17 @@ void validate(const Scenario& s) {
     }
     const double minSide = std::min(s.canvas.width(), s.canvas.height());
     if (!(minSide > 4.0 * s.robotRadius)) {
-        throw InputError("", "robot_radius", "the canvas must be more than four robot radii wide (" +
-                                                  fmt(4.0 * s.robotRadius) + " m)");
+        throw InputError("", "robot_radius", "the canvas must be more than four robot radii (" + fmt(4.0 * s.robotRadius) +
+                                                  " m) on its shorter side, got " + fmt(s.canvas.width()) + " x " +
+                                                  fmt(s.canvas.height()) + " m");
+    }
+    // The picture's height follows from its width in pixels and the canvas's shape.
+    const double heightPx = s.canvasWidthPx * s.canvas.height() / s.canvas.width();
+    if (!(heightPx >= 0.5 && heightPx <= kMaxPixels)) {
+        throw InputError("", "canvas", "at " + std::to_string(s.canvasWidthPx) + " pixels across, a " + fmt(s.canvas.width()) +
+                                           " x " + fmt(s.canvas.height()) + " m canvas would be " + (heightPx < 1e12 ? std::to_string(std::llround(heightPx)) : fmt(heightPx)) +
+                                           " pixels high (1 to " + std::to_string(kMaxPixels) +
+                                           "): give it a shape nearer a square, or another pixel width");
     }
     for (std::size_t i = 0; i < s.robots.size(); ++i) {
         const auto& p = s.robots[i].pose;
@@ -285,7 +299,15 @@ RobotSetup loadSetup(int number) {
 RobotSetup loadSetupArgument(const std::string& numberOrPath) {
     const bool numeric = !numberOrPath.empty() && numberOrPath.size() <= 3 &&
                          std::all_of(numberOrPath.begin(), numberOrPath.end(), [](char c) { return c >= '0' && c <= '9'; });
-    return numeric ? loadSetup(std::stoi(numberOrPath)) : loadSetupFile(numberOrPath);
+    if (numeric) return loadSetup(std::stoi(numberOrPath));
+    // Another number (3.5, -2, 1e3) is a setup number gone wrong, not a file name.
+    char* end = nullptr;
+    std::strtod(numberOrPath.c_str(), &end);
+    std::error_code ec;
+    if (!numberOrPath.empty() && end == numberOrPath.c_str() + numberOrPath.size() && !std::filesystem::exists(numberOrPath, ec)) {
+        throw InputError("", "setup", "the paper's setups are numbered 1 to 13, got " + numberOrPath);
+    }
+    return loadSetupFile(numberOrPath);
 }
 
 void applySetup(Scenario& s, const RobotSetup& setup) {

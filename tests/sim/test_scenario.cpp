@@ -112,6 +112,27 @@ TEST(Setups, ArgumentIsANumberOrAFile) {
     EXPECT_EQ(s.name, "mine");
     EXPECT_THROW(loadSetupArgument("14"), InputError);
     EXPECT_THROW(loadSetupArgument("0"), InputError);
+    // A number that is no setup number says so (it read "3.5: no such file").
+    for (const char* wrong : {"3.5", "-2", "1e3"}) {
+        try {
+            loadSetupArgument(wrong);
+            ADD_FAILURE() << wrong;
+        } catch (const InputError& e) {
+            EXPECT_EQ(std::string(e.what()), std::string("setup: the paper's setups are numbered 1 to 13, got ") + wrong);
+        }
+    }
+    // A scenario's missing setup file is named with the scenario and its field.
+    const auto scenario = (dir / "scene.json").string();
+    std::ofstream(scenario) << R"({"canvas": {"width_m": 10, "height_m": 10}, "setup": "gone.json",
+                                   "densities": [{"pigment": "C", "mean": [5, 5], "sigma": [1, 1]}]})";
+    try {
+        loadScenario(scenario);
+        ADD_FAILURE();
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_EQ(what.rfind(scenario + ": setup: ", 0), 0u) << what;
+        EXPECT_NE(what.find("gone.json: no such file"), std::string::npos) << what;
+    }
 }
 
 // Each bad input names the file and the field and says what is wrong.
@@ -191,7 +212,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"setup out of range", "{" CANVAS "," DENSITY R"(, "setup": 14})", "setup: must be between 1 and 13"},
         BadCase{"pixels", "{" R"("canvas": {"width_m": 10, "height_m": 10, "pixels": 3})" "," ROBOT "," DENSITY "}",
                 "canvas.pixels: must be between 16 and 8192"},
-        BadCase{"mode", "{" CANVAS "," ROBOT "," DENSITY R"(, "mode": "oil"})", "mode: expected \"paint\" or \"light\""}),
+        BadCase{"mode", "{" CANVAS "," ROBOT "," DENSITY R"(, "mode": "oil"})", "mode: expected \"paint\" or \"light\""},
+        // A canvas 10,000 times taller than wide would have been 2^33 pixels (the canvas refused it, unnamed).
+        BadCase{"too tall", R"({"canvas": {"width_m": 10, "height_m": 100000, "pixels": 1024}, )" ROBOT "," DENSITY "}",
+                "canvas: at 1024 pixels across, a 10 x 100000 m canvas would be 10240000 pixels high (1 to 8192)"},
+        BadCase{"too thin", R"({"canvas": {"width_m": 100, "height_m": 0.001}, )" ROBOT "," DENSITY "}",
+                "robot_radius: the canvas must be more than four robot radii (1.2 m) on its shorter side, got 100 x 0.001 m"}),
     [](const ::testing::TestParamInfo<BadCase>& param) {
         std::string n = param.param.name;
         for (char& ch : n) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
