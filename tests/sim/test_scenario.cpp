@@ -214,6 +214,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "canvas.pixels: must be between 16 and 8192"},
         BadCase{"mode", "{" CANVAS "," ROBOT "," DENSITY R"(, "mode": "oil"})", "mode: expected \"paint\" or \"light\""},
         // A canvas 10,000 times taller than wide would have been 2^33 pixels (the canvas refused it, unnamed).
+        // The second of two "L"s won without a word.
+        BadCase{"key twice", "{" CANVAS "," ROBOT "," DENSITY R"(, "L": 1, "L": 2})", "L: given twice in one object"},
         BadCase{"too tall", R"({"canvas": {"width_m": 10, "height_m": 100000, "pixels": 1024}, )" ROBOT "," DENSITY "}",
                 "canvas: at 1024 pixels across, a 10 x 100000 m canvas would be 10240000 pixels high (1 to 8192)"},
         BadCase{"too thin", R"({"canvas": {"width_m": 100, "height_m": 0.001}, )" ROBOT "," DENSITY "}",
