@@ -8,6 +8,7 @@
 #include "swarmpaint/app/gui.hpp"
 #include "swarmpaint/app/kiosk.hpp"
 #include "swarmpaint/core/error.hpp"
+#include "swarmpaint/core/file.hpp"
 #include "swarmpaint/render/gl_loader.hpp"
 #include "swarmpaint/render/imgui_renderer.hpp"
 #include "swarmpaint/sim/assets.hpp"
@@ -84,6 +85,10 @@ int runGui(const GuiOptions& o) {
     if ((display == nullptr || display[0] == '\0') && (wayland == nullptr || wayland[0] == '\0')) throw InputError(kNoDisplay);
 
     sim::Scenario scenario = loadGuiScenario(o.scenarioPath, o.setup);
+    // A piece named on the command line that is not there is refused before
+    // a window opens, as a scenario is (a damaged one is reported in the
+    // window: decoding it takes the loader's time).
+    if (o.music) requireInputFile(*o.music);
     // The kiosk's playlist and folder are checked before a window opens.
     std::optional<KioskOptions> kiosk;
     if (o.kiosk) {

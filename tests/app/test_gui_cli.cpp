@@ -53,6 +53,18 @@ TEST(GuiCli, BadOptionsExitTwo) {
     EXPECT_FALSE(fs::exists(dir / "a.png"));
 }
 
+// A piece on the command line that is not there is refused before a window
+// opens, as a missing scenario is (it opened the window with the error in it).
+TEST(GuiCli, AMissingPieceIsRefusedBeforeTheWindow) {
+    const auto dir = swarmpaint::testing::scratchDir("gui-cli-missing-music");
+    // A display that is named but never reached: the file is checked first.
+    const Result r = swarmpaint::testing::runCommand("'" SWARMPAINT_EXE "' gui --music no-such.wav", dir,
+                                                     "env DISPLAY=:4242 XDG_CONFIG_HOME='" + dir.string() + "/xdg'");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("no-such.wav: no such file"), std::string::npos) << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+}
+
 TEST(GuiCli, HelpNamesTheCommands) {
     const auto dir = swarmpaint::testing::scratchDir("gui-cli-help");
     EXPECT_EQ(run("help gui", dir).code, 0);
