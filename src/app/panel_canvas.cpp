@@ -22,13 +22,27 @@ Vec2 clampTo(const Rect& area, const Vec2& p) {
 
 PanelLayout defaultLayout(ImVec2 display) {
     PanelLayout l;
+    const float statusH = 130.0f;
+    if (display.y > 1.2f * display.x) {
+        // A tall window (a portrait screen): the canvas across the top, at
+        // most square and at most 55 % of the height, the panels under it
+        // and the status at the bottom (side by side the canvas got 100 px).
+        const float canvasH = std::max(100.0f, std::min(display.x, 0.55f * display.y));
+        l.canvasPos = {0, 0};
+        l.canvasSize = {display.x, canvasH};
+        l.controlsPos = {0, canvasH};
+        l.controlsSize = {display.x, std::max(100.0f, display.y - canvasH - statusH)};
+        l.statusPos = {0, canvasH + l.controlsSize.y};
+        l.statusSize = {display.x, std::max(60.0f, display.y - l.statusPos.y)};
+        return l;
+    }
     // The canvas takes the full height and at most 62 % of the width; the
-    // panels take the rest (at least 300 px), the status 130 px under them.
-    const float side = std::max(300.0f, display.x - std::min(display.y, display.x * 0.62f));
+    // panels take the rest (at least 300 px, at most half the window: a wide,
+    // low window gave them 1300 px), the status 130 px under them.
+    const float side = std::clamp(display.x - std::min(display.y, display.x * 0.62f), 300.0f, std::max(300.0f, 0.5f * display.x));
     const float canvasW = std::max(100.0f, display.x - side);
     l.canvasPos = {0, 0};
     l.canvasSize = {canvasW, display.y};
-    const float statusH = 130.0f;
     l.controlsPos = {canvasW, 0};
     l.controlsSize = {display.x - canvasW, std::max(100.0f, display.y - statusH)};
     l.statusPos = {canvasW, l.controlsSize.y};
