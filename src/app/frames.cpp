@@ -56,11 +56,19 @@ void putFittedText(cv::Mat& mat, std::string text, cv::Point origin, int maxWidt
     };
     const int full = width(text, scale);
     if (full > maxWidth && full > 0) scale = std::min(scale, std::max(kSmallest, scale * maxWidth / full));
+    bool cut = false;
     while (text.size() > 1 && width(text, scale) > maxWidth) {
         // The last word, or the last letter of a single long one.
-        const auto cut = text.find_last_of(' ');
-        text.erase(cut == std::string::npos || cut == 0 ? text.size() - 1 : cut);
+        const auto space = text.find_last_of(' ');
+        text.erase(space == std::string::npos || space == 0 ? text.size() - 1 : space);
         while (!text.empty() && (text.back() == ':' || text.back() == ',')) text.pop_back();
+        cut = true;
+    }
+    // A bracket left open by the cut ("piece.mid  (D") goes with what it opened.
+    const auto open = text.rfind('(');
+    if (cut && open != std::string::npos && open > 0 && text.find(')', open) == std::string::npos) {
+        text.erase(open);
+        while (!text.empty() && text.back() == ' ') text.pop_back();
     }
     cv::putText(mat, text, origin, cv::FONT_HERSHEY_SIMPLEX, scale, ink, thickness, cv::LINE_AA);
 }
