@@ -280,7 +280,11 @@ void validate(const Scenario& s) {
         }
         if (s.robots[i].pigments.empty()) throw InputError("", indexed("robots", i) + ".pigments", "carries no pigment");
     }
-    if (s.strokeWidthMetres() > minSide) throw InputError("", "trail_width", "the trail is wider than the canvas");
+    if (s.strokeWidthMetres() > minSide) {
+        // Named with its value, which may have come from an option (--width).
+        throw InputError("", "trail_width", "a trail " + fmt(s.trailWidth) + " paper units wide (" + fmt(s.strokeWidthMetres()) +
+                                                " m) is wider than the canvas's shorter side (" + fmt(minSide) + " m)");
+    }
 }
 
 Scenario loadScenario(const std::string& path) { return parseScenario(readTextFile(path), path); }

@@ -214,6 +214,9 @@ INSTANTIATE_TEST_SUITE_P(
                 "canvas.pixels: must be between 16 and 8192"},
         BadCase{"mode", "{" CANVAS "," ROBOT "," DENSITY R"(, "mode": "oil"})", "mode: expected \"paint\" or \"light\""},
         // A canvas 10,000 times taller than wide would have been 2^33 pixels (the canvas refused it, unnamed).
+        // The width given (perhaps by --width) and the canvas's, not only the field.
+        BadCase{"trail too wide", "{" CANVAS "," ROBOT "," DENSITY R"(, "trail_width": 400})",
+                "trail_width: a trail 400 paper units wide (13.3333 m) is wider than the canvas's shorter side (10 m)"},
         // The second of two "L"s won without a word.
         BadCase{"key twice", "{" CANVAS "," ROBOT "," DENSITY R"(, "L": 1, "L": 2})", "L: given twice in one object"},
         BadCase{"too tall", R"({"canvas": {"width_m": 10, "height_m": 100000, "pixels": 1024}, )" ROBOT "," DENSITY "}",
