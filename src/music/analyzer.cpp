@@ -131,32 +131,28 @@ double medianChordSeconds(const std::vector<AnalysedSegment>& segments) {
 }
 
 // Whether the piece has a harmony to read at all (AnalysisOptions::
-// harmonyPitchClasses): at least that many pitch classes at harmonyShare of
-// the strongest in the treble chroma summed over the piece (each frame
-// weighted by its energy: a melody), or sounding together (each at
-// harmonyShare of the frame's strongest) in frames that carry at least
-// harmonyShare of the energy (chords, or a melody over a drone, whose notes
-// the drone's sum outweighs). Not the bass chroma: each frame's is scaled to
-// its strongest note, so where hardly any bass sounds its noise counts in
-// full (a lone C4 showed E and G there).
+// harmonyPitchClasses): that many pitch classes each sound, at harmonyShare
+// of its frame's strongest in the treble chroma, in frames carrying at
+// least harmonyTimeShare of the piece's energy. How often a pitch class
+// sounds, not how much of it there is: a drone outweighs every note of the
+// melody above it, and a melody may dwell on one tone. Not the bass chroma:
+// each frame's is scaled to its strongest note, so where hardly any bass
+// sounds its noise counts in full (a lone C4 showed E and G there).
 bool hasHarmony(std::span<const ChromaFrame> frames, const AnalysisOptions& o) {
-    std::array<double, 12> sum{};
-    double energy = 0.0, together = 0.0;
+    std::array<double, 12> sounding{};   // energy of the frames each pitch class sounds in
+    double energy = 0.0;
     for (const auto& fr : frames) {
         const auto e = static_cast<double>(fr.energy);
         const float top = *std::max_element(fr.treble.begin(), fr.treble.end());
-        int sounding = 0;
-        for (std::size_t pc = 0; pc < 12; ++pc) {
-            sum[pc] += e * static_cast<double>(fr.treble[pc]);
-            sounding += top > 0.0f && static_cast<double>(fr.treble[pc]) >= o.harmonyShare * static_cast<double>(top);
-        }
+        if (!(e > 0.0) || !(top > 0.0f)) continue;
         energy += e;
-        if (sounding >= o.harmonyPitchClasses) together += e;
+        for (std::size_t pc = 0; pc < 12; ++pc) {
+            if (static_cast<double>(fr.treble[pc]) >= o.harmonyShare * static_cast<double>(top)) sounding[pc] += e;
+        }
     }
-    const double strongest = *std::max_element(sum.begin(), sum.end());
-    if (!(strongest > 0.0)) return false;
-    const auto inPiece = std::count_if(sum.begin(), sum.end(), [&](double v) { return v >= o.harmonyShare * strongest; });
-    return inPiece >= o.harmonyPitchClasses || together >= o.harmonyShare * energy;
+    if (!(energy > 0.0)) return false;
+    const auto often = std::count_if(sounding.begin(), sounding.end(), [&](double v) { return v >= o.harmonyTimeShare * energy; });
+    return often >= o.harmonyPitchClasses;
 }
 
 // The options as they apply to these features: exact notes (MIDI) take the
@@ -185,8 +181,9 @@ Analysis analyseFrames(const MusicFeatures& f, const AnalysisOptions& options) {
     if (!a.localKeys.empty()) a.localKeys.back().end = std::min(a.localKeys.back().end, a.duration);
     auto chords = decode(model, f, a.localKeys, o);
     holdChordsThroughRests(chords, o.restHoldSeconds);
-    if (a.duration < o.harmonyMinSeconds || !hasHarmony(frames, o)) {
+    if (o.harmonyPitchClasses > 0 && (a.duration < o.harmonyMinSeconds || !hasHarmony(frames, o))) {
         // No harmony to read: one N over the piece, and no key.
+        a.globalKey = Key{};
         a.localKeys.clear();
         chords.assign(1, ChordSegment{0.0, a.duration, Chord{}, 0.0});
     }

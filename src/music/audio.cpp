@@ -540,6 +540,7 @@ struct AudioFileReader::Impl {
     std::size_t pendingSilence = 0;  // frames of a damaged stretch still to give as silence
     std::size_t damagedParts = 0;    // stretches the decoder lost and found again
     std::size_t damagedFrames = 0;   // frames (file rate) read as silence there
+    std::size_t lastDamageEnd = 0;   // frame the last skip went on from
     double firstDamage = 0.0;        // s, where the first lost stretch begins
     std::size_t nonFinite = 0;   // NaN or infinite samples read as 0 (over all channels)
     std::size_t decodeErrors = 0;   // blocks whose decoding the decoder reported an error in
@@ -547,28 +548,30 @@ struct AudioFileReader::Impl {
 
 // libsndfile gives up on a FLAC or Ogg file at its first damaged frame, and
 // cannot seek from there (neither can libav). A fresh decoder can: the file
-// is opened again at the position reached and a second further on, then a
-// second further while that fails, and the stretch skipped is read as
-// silence, so the rest of the music keeps its time. False when no later
-// position opens (the end of the file is damaged or missing).
+// is opened again a tenth of a second past the position reached, then twice
+// as far while the seek fails (it fails inside the damage), and the stretch
+// skipped is read as silence, so the rest of the music keeps its time. False
+// when no later position opens (the end of the file is damaged or missing).
 bool AudioFileReader::Impl::resync() {
     if (!source.isSndfile() || !(info.fileRate > 0.0)) return false;
     const std::size_t total = source.durationFrames();
-    const auto step = static_cast<std::size_t>(info.fileRate);   // one second
-    constexpr int kMaxTries = 30;
-    std::size_t to = sourceFrames;
-    for (int tries = 0; tries < kMaxTries; ++tries) {
-        to += step;
-        if (to + step / 2 >= total) return false;   // too near the end to matter
+    auto step = static_cast<std::size_t>(0.1 * info.fileRate);
+    constexpr int kMaxTries = 16;   // 0.1 s doubled: past an hour of damage
+    for (int tries = 0; tries < kMaxTries; ++tries, step *= 2) {
+        const std::size_t to = sourceFrames + step;
+        if (to >= total) return false;
         std::string ignored;
         Source fresh = Source::open(info.path, 0, true, ignored);
         if (!fresh.isSndfile() || fresh.channels() != static_cast<uint_t>(info.channels)) return false;
         const CaptureAubioErrors capture;   // the failed seeks' messages
         if (!fresh.seek(static_cast<uint_t>(to))) continue;
         source = std::move(fresh);
-        if (damagedParts++ == 0) firstDamage = static_cast<double>(sourceFrames) / info.fileRate;
+        // A stretch that begins where the last one ended is the same one.
+        if (damagedParts == 0 || sourceFrames != lastDamageEnd) ++damagedParts;
+        if (damagedParts == 1 && damagedFrames == 0) firstDamage = static_cast<double>(sourceFrames) / info.fileRate;
         pendingSilence = to - sourceFrames;
         damagedFrames += pendingSilence;
+        lastDamageEnd = to;
         return true;
     }
     return false;
@@ -680,7 +683,8 @@ AudioFileReader::AudioFileReader(const std::string& path, ResampleMethod method)
     d.mono.assign(kSourceHop, 0.0f);
 
     d.pullBlock();
-    if (d.sourceFrames == 0) throw InputError(path, "", "audio file holds no samples");
+    // (A file damaged from its start may give silence first and music after.)
+    if (d.sourceFrames == 0 && d.pendingSilence == 0) throw InputError(path, "", "audio file holds no samples");
 }
 
 AudioFileReader::~AudioFileReader() = default;
@@ -708,7 +712,7 @@ std::string AudioFileReader::truncationNote() const {
     }
     if (d.damagedParts > 0) {
         char text[200];
-        std::snprintf(text, sizeof text, "%zu damaged %s from %.1f s on, %.1f s in all, read as silence",
+        std::snprintf(text, sizeof text, "%zu damaged %s from %.1f s on, %.1f s in all, skipped (read as silence)",
                       d.damagedParts, d.damagedParts == 1 ? "stretch" : "stretches", d.firstDamage,
                       static_cast<double>(d.damagedFrames) / d.info.fileRate);
         note += note.empty() ? d.info.path + ": " : "; ";

@@ -81,7 +81,13 @@ void StreamingAnalyzer::update(bool final) {
     options.audioGain = gainForLevel(m_loudLevel);
     const Analysis a = analyseAudio(m_window, options);
     ++m_state.updates;
-    m_state.key = a.globalKey;
+    if (hasKey(a)) {
+        m_state.key = a.globalKey;
+        // Once the stream has had a harmony, a window of one line (a unison
+        // passage, a held note) is read in it, as the whole piece is offline:
+        // the no-harmony rule would paint it N for good.
+        m_config.analysis.harmonyPitchClasses = 0;
+    }
     // The window's tempo over the one held: 1, or the level it was folded from.
     double fold = 1.0;
     if (a.tempoBpm > 0.0) {

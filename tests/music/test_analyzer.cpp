@@ -413,7 +413,8 @@ TEST(Analyzer, SilenceIsNoChord) {
 // have a pitch. Held 8 s (four 2 s notes), through audio and MIDI alike.
 TEST(Analyzer, WhatHasNoHarmonyHasNoChordAndNoKey) {
     auto expectNothing = [](const Analysis& a, const std::string& what) {
-        for (const auto& s : a.segments) EXPECT_TRUE(s.chord.isNoChord()) << what << ": " << toHarte(s.chord);
+        ASSERT_EQ(a.segments.size(), 1u) << what;
+        EXPECT_TRUE(a.segments[0].chord.isNoChord()) << what << ": " << toHarte(a.segments[0].chord);
         EXPECT_EQ(keyName(a), "no key") << what;
         EXPECT_TRUE(a.localKeys.empty()) << what;
     };
@@ -437,8 +438,9 @@ TEST(Analyzer, WhatHasNoHarmonyHasNoChordAndNoKey) {
 
 // A melody over a drone is music with a key, though the drone outweighs
 // each of its notes many times: a C-G drone in two octaves held 28 s under
-// the C major scale up and down in 1 s notes, through audio and MIDI; and
-// the melody alone. Tolerance: the
+// the C major scale up and down in 1 s notes, through audio and MIDI; the
+// melody alone, over an octave drone (one pitch class) and a melody that
+// dwells on one tone. Tolerance: the
 // key exactly; chords (of a drone and a melody, no analyst's reading to
 // hold them to) over at least half the time.
 TEST(Analyzer, AMelodyOverADroneHasAKey) {
@@ -451,11 +453,21 @@ TEST(Analyzer, AMelodyOverADroneHasAKey) {
     std::stable_sort(m.notes.begin(), m.notes.end(), [](const MidiNote& a, const MidiNote& b) { return a.start < b.start; });
     MidiFile alone = m;   // and the melody alone
     std::erase_if(alone.notes, [](const MidiNote& n) { return n.end - n.start > 1.0; });
-    for (const auto* piece : {&m, &alone}) {
+    MidiFile octave = alone;   // over a drone of one pitch class, C2 C3 (a bagpipe's)
+    for (int drone : {36, 48}) octave.notes.push_back({0.0, 28.0, drone, 80, 0, 0});
+    std::stable_sort(octave.notes.begin(), octave.notes.end(), [](const MidiNote& a, const MidiNote& b) { return a.start < b.start; });
+    MidiFile reciting;   // a melody that dwells on G, leaving it one note in four
+    const int turn[] = {69, 65, 64, 62};
+    for (int k = 0; k < 28; ++k) reciting.notes.push_back({k * 1.0, k * 1.0 + 0.95, k % 4 == 3 ? turn[(k / 4) % 4] : 67, 80, 0, 0});
+    reciting.duration = 28.0;
+    for (const auto* piece : {&m, &alone, &octave, &reciting}) {
         for (const bool audio : {false, true}) {
-            const std::string what = std::string(piece == &m ? "drone, " : "melody alone, ") + (audio ? "audio" : "MIDI");
+            const std::string what = std::string(piece == &m ? "fifth drone, " : piece == &alone ? "melody alone, " : piece == &octave ? "octave drone, " : "reciting tone, ") +
+                                     (audio ? "audio" : "MIDI");
             const Analysis a = audio ? analyseAudio(synth(*piece)) : analyseMidi(*piece);
-            EXPECT_EQ(keyName(a), "C major") << what;
+            // The reciting tone's few notes leave its key open: it has one.
+            if (piece == &reciting) EXPECT_NE(keyName(a), "no key") << what;
+            else EXPECT_EQ(keyName(a), "C major") << what;
             double chords = 0.0;
             for (const auto& s : a.segments) chords += s.chord.isNoChord() ? 0.0 : s.end - s.start;
             EXPECT_GE(chords, 14.0) << what;

@@ -588,6 +588,28 @@ TEST(AudioFormats, ADamagedFlacIsReadPastTheDamage) {
     const std::size_t from = out.size() * 3 / 4, to = out.size() - out.size() / 20;
     EXPECT_NEAR(zeroCrossingFrequency(out, kAnalysisRate, from, to), 440.0, 0.5);
     EXPECT_NEAR(sineAmplitude(out, from, to), 0.5, 0.5 * 0.03);
+    // Damaged in its first frames: it starts with the silence, then the tone
+    // (it was refused as holding no samples).
+    std::string front = testing::readFile(flac);
+    std::size_t audioStart = 4;   // after "fLaC", the metadata blocks: a flag-and-type byte, a 3-byte length
+    for (bool last = false; !last && audioStart + 4 <= front.size();) {
+        const auto header = static_cast<unsigned char>(front[audioStart]);
+        last = (header & 0x80u) != 0;
+        const std::size_t length = static_cast<unsigned char>(front[audioStart + 1]) << 16 |
+                                   static_cast<unsigned char>(front[audioStart + 2]) << 8 |
+                                   static_cast<unsigned char>(front[audioStart + 3]);
+        audioStart += 4 + length;
+    }
+    ASSERT_LT(audioStart + 2000, front.size());
+    for (std::size_t i = audioStart; i < audioStart + 2000; ++i) front[i] = static_cast<char>(front[i] * 7 + 13);
+    const fs::path early = dir / "early.flac";
+    std::ofstream(early, std::ios::binary) << front;
+    std::string earlyNote;
+    const Samples late = readAudioFile(early.string(), {}, &earlyNote);
+    EXPECT_NEAR(static_cast<double>(late.size()), 20.0 * kAnalysisRate, 0.02 * kAnalysisRate);
+    EXPECT_NE(earlyNote.find("1 damaged stretch from 0.0 s on"), std::string::npos) << earlyNote;
+    EXPECT_NEAR(sineAmplitude(late, late.size() / 2, late.size() - late.size() / 20), 0.5, 0.5 * 0.03);
+
     // A FLAC cut short is still read up to the cut, and said to stop there.
     const fs::path cut = dir / "cut.flac";
     std::ofstream(cut, std::ios::binary) << testing::readFile(flac).substr(0, bytes.size() / 2);

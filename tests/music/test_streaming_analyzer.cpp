@@ -132,6 +132,39 @@ TEST(StreamingAnalyzer, APauseDoesNotRaiseTheRoomToTheMusicsLevel) {
     EXPECT_GE(n / total, 0.9);
 }
 
+// A passage in one line after chords (8 s of C F G C, then a unison C held
+// and restruck for 20 s, longer than a window) is read in the harmony heard
+// before it, as offline: the no-harmony rule judges a stream only until it
+// has had a harmony, and the key stays the one heard. A lone pitch from the
+// start has no chord.
+TEST(StreamingAnalyzer, AUnisonAfterChordsKeepsTheHarmony) {
+    MidiFile m;
+    const std::vector<std::vector<int>> chords = {{48, 60, 64, 67}, {41, 60, 65, 69}, {43, 59, 62, 67}, {48, 60, 64, 67}};
+    for (int k = 0; k < 4; ++k) {
+        for (int p : chords[static_cast<std::size_t>(k)]) m.notes.push_back({2.0 * k, 2.0 * k + 1.9, p, 90, 0, 0});
+    }
+    for (int k = 0; k < 10; ++k) {
+        for (int p : {48, 60}) m.notes.push_back({8.0 + 2.0 * k, 8.0 + 2.0 * k + 1.9, p, 90, 0, 0});
+    }
+    m.duration = 28.0;
+    StreamingAnalyzer a;
+    stream(synthesize(m), 4096, a);
+    double chordTime = 0.0;
+    for (const auto& s : a.decided()) {
+        if (s.start >= 10.0 && !s.chord.isNoChord()) chordTime += std::min(s.end, 28.0) - s.start;
+    }
+    // Tolerance: the unison's last 18 s read as chords at least 80 % of the time.
+    EXPECT_GE(chordTime, 0.8 * 18.0);
+    EXPECT_EQ(toString(a.state().key), "C major");
+
+    MidiFile lone;
+    for (int k = 0; k < 10; ++k) lone.notes.push_back({2.0 * k, 2.0 * k + 1.9, 60, 90, 0, 0});
+    lone.duration = 20.0;
+    StreamingAnalyzer b;
+    stream(synthesize(lone), 4096, b);
+    for (const auto& s : b.decided()) EXPECT_TRUE(s.chord.isNoChord()) << toHarte(s.chord) << " at " << s.start;
+}
+
 TEST(StreamingAnalyzer, SilenceIsNoChordAndBadConfigsAreRefused) {
     StreamingAnalyzer a;
     const std::vector<float> silence(static_cast<std::size_t>(3 * kAnalysisRate), 0.0f);

@@ -112,14 +112,18 @@ struct AnalysisOptions {
     // surface rhythm's onset count; <= 0: no silence is set apart.
     double beatSilenceSeconds = 4.0;
     // A piece needs this many pitch classes to have a harmony at all, each
-    // at harmonyShare of the strongest one, in its treble chroma summed over
-    // the piece (a melody) or together in frames that carry harmonyShare of
-    // its energy (chords; a melody over a drone, which outweighs each of its
-    // notes in the sum). Less (a lone pitch, an octave, an open fifth) gives
-    // no chord and no key. A lone C fits the fifth of F minor as well as the
-    // root of C major, and was read as F minor.
+    // sounding (at harmonyShare of its frame's strongest treble pitch class)
+    // in frames that carry harmonyTimeShare of its energy: a melody counts,
+    // over a drone or on a reciting tone too (its other notes sound in 7 %
+    // of the time, each). Fewer (a lone pitch, an octave, an open fifth)
+    // give no chord and no key: their partials sound at 0.2 of the strongest
+    // in up to 7 % of the time, at 0.5 never. A lone C fits the fifth of F
+    // minor as well as the root of C major, and was read as F minor. 0:
+    // every piece has a harmony (the streaming analyser, once it has heard
+    // one).
     int harmonyPitchClasses = 3;
-    double harmonyShare = 0.2;
+    double harmonyShare = 0.5;
+    double harmonyTimeShare = 0.03;
     // s: nor has a piece shorter than this. A 10 ms tone's spectrum spreads
     // over 100 Hz, several semitones, and an A was read as D major in G minor.
     double harmonyMinSeconds = 0.1;

@@ -28,14 +28,14 @@ struct StreamingConfig {
     double windowSeconds = 16.0;   // s of audio each update analyses (context for key and tempo)
     double updateSeconds = 1.0;    // s of new audio between updates
     double lagSeconds = 0.5;       // s: how far behind the newest sample a segment must end to be decided
-    AnalysisOptions analysis;      // .online is forced on
+    AnalysisOptions analysis;      // .online is forced on; harmonyPitchClasses goes to 0 once a window has had a harmony
 };
 
 // What the music is doing now, as far as the stream has been heard.
 struct LiveMusicState {
     double time = 0.0;                         // s of audio received
     std::optional<AnalysedSegment> chord;      // the last decided chord (none yet: nullopt)
-    Key key;                                   // the window's key
+    Key key;                                   // the key of the last window that had one
     double tempoBpm = 0.0;                     // the window's tempo (0 until known)
     int updates = 0;                           // window analyses so far
 };
