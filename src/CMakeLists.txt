@@ -5,8 +5,9 @@
 
 configure_file(core/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 swarmpaint_add_module(core
-    SOURCES core/types.cpp core/error.cpp core/file.cpp core/quiet_stderr.cpp ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
-    PUBLIC_DEPS Eigen3::Eigen)
+    SOURCES core/types.cpp core/error.cpp core/file.cpp core/json_keys.cpp core/quiet_stderr.cpp ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
+    PUBLIC_DEPS Eigen3::Eigen
+    PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 # Music analysis (issue 3 builds on this): MIDI files for now.
 # aubio (audio files, beat tracking) comes through pkg-config; linked privately,

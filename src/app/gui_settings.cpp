@@ -1,6 +1,7 @@
 #include "gui_settings.hpp"
 
 #include "swarmpaint/core/error.hpp"
+#include "swarmpaint/core/json_keys.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -38,6 +39,7 @@ GuiSettings loadSettings(const std::filesystem::path& path, bool strict, std::st
     text << in.rdbuf();
     try {
         const auto j = nlohmann::json::parse(text.str());
+        requireUniqueJsonKeys(text.str(), path.string());
         if (!j.is_object()) throw InputError(path.string(), "", "expected a JSON object");
         auto& o = s.view.overlays;
         o.robots = j.value("robots", o.robots);

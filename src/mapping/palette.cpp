@@ -1,6 +1,7 @@
 #include "swarmpaint/mapping/palette.hpp"
 
 #include "swarmpaint/core/error.hpp"
+#include "swarmpaint/core/json_keys.hpp"
 #include "swarmpaint/core/file.hpp"
 
 #include <nlohmann/json.hpp>
@@ -62,6 +63,7 @@ Palette parsePalette(const std::string& jsonText, const std::string& displayName
     } catch (const nlohmann::json::parse_error& e) {
         throw InputError(displayName, "", std::string("not valid JSON: ") + e.what());
     }
+    requireUniqueJsonKeys(jsonText, displayName);
     if (!doc.is_object() || !doc.contains("emotions") || !doc["emotions"].is_array()) {
         throw InputError(displayName, "emotions", "expected an array of {emotion, srgb, source}");
     }

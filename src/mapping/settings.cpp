@@ -1,6 +1,7 @@
 #include "swarmpaint/mapping/settings.hpp"
 
 #include "swarmpaint/core/error.hpp"
+#include "swarmpaint/core/json_keys.hpp"
 #include "swarmpaint/core/file.hpp"
 
 #include <nlohmann/json.hpp>
@@ -82,6 +83,7 @@ MappingSettings parseMappingSettings(const std::string& jsonText, const std::str
     } catch (const nlohmann::json::parse_error& e) {
         throw InputError(displayName, "", std::string("not valid JSON: ") + e.what());
     }
+    requireUniqueJsonKeys(jsonText, displayName);
     if (!doc.is_object()) throw InputError(displayName, "", "expected a JSON object of settings");
     MappingSettings s;
     for (const auto& [key, value] : doc.items()) {

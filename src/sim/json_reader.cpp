@@ -1,14 +1,13 @@
 #include "json_reader.hpp"
 
 #include "swarmpaint/core/file.hpp"
+#include "swarmpaint/core/json_keys.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <sstream>
-#include <vector>
 
 namespace swarmpaint::sim {
 namespace {
@@ -30,22 +29,8 @@ std::string describe(const Json& v) {
 
 Json parseJson(const std::string& text, const std::string& file) {
     try {
-        // A key given twice in one object ("L": 1, "L": 2) would let the
-        // second win without a word: a typo that goes unnoticed.
-        std::vector<std::set<std::string>> keys;   // one set per object being read
-        std::string twice;
-        const Json::parser_callback_t noDuplicates = [&](int, Json::parse_event_t event, Json& parsed) {
-            if (event == Json::parse_event_t::object_start) {
-                keys.emplace_back();
-            } else if (event == Json::parse_event_t::object_end) {
-                if (!keys.empty()) keys.pop_back();
-            } else if (event == Json::parse_event_t::key && !keys.empty() && parsed.is_string()) {
-                if (!keys.back().insert(parsed.get<std::string>()).second && twice.empty()) twice = parsed.get<std::string>();
-            }
-            return true;
-        };
-        Json j = Json::parse(text, noDuplicates);
-        if (!twice.empty()) throw InputError(file, twice, "given twice in one object (which one is meant?)");
+        Json j = Json::parse(text);
+        requireUniqueJsonKeys(text, file);
         return j;
     } catch (const Json::parse_error& e) {
         // Turn nlohmann's byte offset into a line and column.

@@ -7,6 +7,7 @@
 #include "swarmpaint/mapping/settings.hpp"
 
 #include "swarmpaint/core/error.hpp"
+#include "swarmpaint/core/json_keys.hpp"
 
 #include "testing.hpp"
 
@@ -252,6 +253,16 @@ TEST(Settings, FileOverridesDefaultsAndRejectsNonsense) {
     EXPECT_THROW(parseMappingSettings(R"({"sigmaa": 1})", "m.json"), InputError);
     EXPECT_THROW(parseMappingSettings(R"({"sigma": -1})", "m.json"), InputError);
     EXPECT_THROW(parseMappingSettings(R"({"sigma": "wide"})", "m.json"), InputError);
+    // A key given twice: which one is meant? (The second won without a word.)
+    try {
+        parseMappingSettings(R"({"sigma": 1, "transition_s": 2, "sigma": 3})", "m.json");
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), "m.json: sigma: given twice in one object (which one is meant?)");
+    }
+    EXPECT_EQ(duplicateJsonKey(R"({"a": {"k": 1}, "b": {"k": 2}})"), "");   // one per object is fine
+    EXPECT_EQ(duplicateJsonKey(R"([{"k": 1, "j": {"k": 2}, "k": 3}])"), "k");
+    EXPECT_EQ(duplicateJsonKey("not json"), "");
     try {
         parseMappingSettings(R"({"tempo_max_bpm": 0})", "m.json");
         FAIL();

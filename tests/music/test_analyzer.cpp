@@ -430,10 +430,15 @@ TEST(Analyzer, WhatHasNoHarmonyHasNoChordAndNoKey) {
     auto click = synth(blockChords({{60, 64, 67}}, 1));
     click.resize(static_cast<std::size_t>(0.01 * kAnalysisRate));
     expectNothing(analyseAudio(click), "10 ms");
-    // Three pitch classes are a harmony: a bare triad has its chord and key.
+    // Three pitch classes are a harmony: a bare triad has its chord and key,
+    // and so has one held over a doubled root (its third and fifth well under
+    // the root in the audio's treble).
     const Analysis triad = analyseMidi(blockChords({{60, 64, 67}}, 4));
     EXPECT_EQ(toHarte(chordAt(triad, 4.0)), "C:maj");
     EXPECT_EQ(keyName(triad), "C major");
+    const Analysis doubled = analyseAudio(synth(blockChords({{36, 48, 60, 64, 67}}, 4)));
+    EXPECT_EQ(toHarte(chordAt(doubled, 4.0)).substr(0, 5), "C:maj");
+    EXPECT_EQ(keyName(doubled), "C major");
 }
 
 // A melody over a drone is music with a key, though the drone outweighs

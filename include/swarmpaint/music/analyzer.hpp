@@ -115,14 +115,15 @@ struct AnalysisOptions {
     // sounding (at harmonyShare of its frame's strongest treble pitch class)
     // in frames that carry harmonyTimeShare of its energy: a melody counts,
     // over a drone or on a reciting tone too (its other notes sound in 7 %
-    // of the time, each). Fewer (a lone pitch, an octave, an open fifth)
-    // give no chord and no key: their partials sound at 0.2 of the strongest
-    // in up to 7 % of the time, at 0.5 never. A lone C fits the fifth of F
-    // minor as well as the root of C major, and was read as F minor. 0:
-    // every piece has a harmony (the streaming analyser, once it has heard
-    // one).
+    // of the time, each), and so does a held triad over a doubled root (its
+    // third and fifth at 0.35-0.4 of the root). Fewer (a lone pitch, an
+    // octave, an open fifth) give no chord and no key: their partials sound
+    // at 0.2 of the strongest in up to 7 % of the time, at 0.25 in 3 %, at
+    // 0.3 never. A lone C fits the fifth of F minor as well as the root of
+    // C major, and was read as F minor. 0: every piece has a harmony (the
+    // streaming analyser, once it has heard one).
     int harmonyPitchClasses = 3;
-    double harmonyShare = 0.5;
+    double harmonyShare = 0.3;
     double harmonyTimeShare = 0.03;
     // s: nor has a piece shorter than this. A 10 ms tone's spectrum spreads
     // over 100 Hz, several semitones, and an A was read as D major in G minor.
