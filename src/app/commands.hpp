@@ -60,7 +60,8 @@ int runAnalyze(const AnalyzeOptions& options);
 
 // True when the file starts with a MIDI header (MThd) or is named as MIDI
 // (.mid, .midi, .smf, .kar, any case) without the header of an audio format
-// (RIFF, FORM, fLaC, OggS, ID3): it is then read as MIDI.
+// (RIFF, FORM, fLaC, OggS, ID3, an MP3 frame sync, an MP4 ftyp box): it is
+// then read as MIDI.
 bool looksLikeMidi(const std::string& path);
 
 // Fails (InputError naming `path`) when the folder `path` would be written

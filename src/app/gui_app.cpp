@@ -60,7 +60,11 @@ bool GuiApp::applyMusicCommand(const Command& c) {
             m_player->pause();
         } else {
             // Play after the end plays the piece again (not while it is analysed live).
-            if (m_player->finished() && !m_liveAnalysis) m_player->seek(0.0);
+            if (m_player->finished() && m_liveAnalysis) {
+                m_state.message = "the piece has ended; to hear it again while it is analysed live, open it again";
+                return true;
+            }
+            if (m_player->finished()) m_player->seek(0.0);
             m_player->play();
         }
         return true;
@@ -288,7 +292,10 @@ void GuiApp::syncMusic() {
     if (m.loaded && m_player->playing() && m_player->finished()) {
         // The end of the piece: it no longer plays, and the status says so.
         m_player->pause();
-        if (m_state.message.rfind("playing ", 0) == 0) m_state.message = "finished " + m_music->path;
+        if (m_state.message.rfind("playing ", 0) == 0) {
+            const std::string warning = m_music->warning.empty() ? "" : "; warning: " + m_music->warning;
+            m_state.message = "finished " + m_music->path + warning;
+        }
     }
     m.playing = m.loaded && m_player->playing();
     m.positionSeconds = m.loaded ? m_player->position() : 0.0;

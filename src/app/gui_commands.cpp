@@ -88,7 +88,8 @@ int runGui(const GuiOptions& o) {
     // A piece named on the command line that is not there is refused before
     // a window opens, as a scenario is (a damaged one is reported in the
     // window: decoding it takes the loader's time).
-    if (o.music) requireInputFile(*o.music);
+    // (Not for a kiosk, which waits for its pieces: a stick may not be in yet.)
+    if (o.music && !o.kiosk) requireInputFile(*o.music);
     // The kiosk's playlist and folder are checked before a window opens.
     std::optional<KioskOptions> kiosk;
     if (o.kiosk) {

@@ -51,7 +51,8 @@ int lastKioskNumber(const std::filesystem::path& folder) {
         if (!name.ends_with(".png")) continue;
         std::size_t digits = 0;
         while (digits < name.size() && std::isdigit(static_cast<unsigned char>(name[digits]))) ++digits;
-        if (digits == 0 || digits > 9 || digits >= name.size() || name[digits] != '-') continue;
+        // kioskPaintingName's 4 digits (more past 9999), not a date's 8 ("20261222-photo.png").
+        if (digits < 4 || digits > 6 || digits >= name.size() || name[digits] != '-') continue;
         last = std::max(last, std::stoi(name.substr(0, digits)));
     }
     return last;

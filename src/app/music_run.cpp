@@ -27,6 +27,16 @@ bool looksLikeMidi(const std::string& path) {
     for (const char* audio : {"RIFF", "RIFX", "RF64", "FORM", "fLaC", "OggS", "ID3"}) {
         if (head.starts_with(audio)) return false;
     }
+    // An MP3 without a tag starts with a frame sync (11 bits set); an M4A
+    // or other MP4 has "ftyp" at byte 4.
+    if (head.size() >= 2 && static_cast<unsigned char>(head[0]) == 0xFF && (static_cast<unsigned char>(head[1]) & 0xE0) == 0xE0) {
+        return false;
+    }
+    char box[8] = {};
+    in.clear();
+    in.seekg(0);
+    in.read(box, 8);
+    if (in.gcount() == 8 && std::string(box + 4, 4) == "ftyp") return false;
     // Otherwise a file named as MIDI is read as MIDI, so that a damaged or
     // empty one is reported as the MIDI file it was meant to be, not as
     // undecodable audio.

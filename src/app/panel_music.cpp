@@ -127,9 +127,8 @@ void drawMusicPanel(PanelContext& ctx) {
 
     // The reading below is what is being painted; while the painting is
     // paused and the music plays on, that is the last chord painted.
-    if (ctx.session.paused() && m.playing) {
-        ImGui::TextDisabled("painting paused: the last chord painted (Run or Space)");
-    }
+    // The row is always there, so the panels below stay put when it empties.
+    ImGui::TextDisabled("%s", ctx.session.paused() && m.playing ? "painting paused: the last chord painted (Run or Space)" : "");
 
     // Now: the chord wheel at the left, the reading of the chord at the right.
     const float wheel = 120.0f;

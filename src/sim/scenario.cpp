@@ -43,7 +43,7 @@ coverage::Gaussian readGaussian(ObjectReader& r, const std::string& file) {
         }
     }
     g.weight = r.number("K", 1.0);
-    if (!(g.weight >= 0.0 && g.weight <= kMaxWeight)) r.fail("K", "must be >= 0 and <= " + fmt(kMaxWeight) + ", got " + fmt(g.weight));
+    if (!(g.weight >= 0.0 && g.weight <= kMaxWeight)) r.fail("K", "must be >= 0 and <= 1000000, got " + fmt(g.weight));
     return g;
 }
 

@@ -559,9 +559,11 @@ TEST(GuiKiosk, PlaysThePlaylistSavesEachPaintingAndSkipsBrokenPieces) {
     EXPECT_EQ(app::lastKioskNumber(k.saveDir), 3);
     const std::string firstBytes = swarmpaint::testing::readFile(k.saveDir / "0001-a.png");
     {
-        std::ofstream(k.saveDir / "notes.png") << "x";      // not a kiosk name: not counted
-        std::ofstream(k.saveDir / "12-x.txt") << "x";       // not a PNG: not counted
+        std::ofstream(k.saveDir / "notes.png") << "x";            // not a kiosk name: not counted
+        std::ofstream(k.saveDir / "0012-x.txt") << "x";           // not a PNG: not counted
+        std::ofstream(k.saveDir / "20261222-photo.png") << "x";   // a date, not a number of ours
     }
+    EXPECT_EQ(app::lastKioskNumber(k.saveDir), 3);
     app::HeadlessUi again(shortScenario(), kWidth, kHeight, false);
     again.setKiosk(k);
     const auto restart = std::chrono::steady_clock::now();

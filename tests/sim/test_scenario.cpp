@@ -187,7 +187,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"sigma short", "{" CANVAS "," ROBOT R"(, "densities": [{"pigment": "C", "mean": [5, 5], "sigma": [1]}]})",
                 "densities[0].sigma: expected an array of two numbers"},
         BadCase{"negative K", "{" CANVAS "," ROBOT R"(, "densities": [{"pigment": "C", "mean": [5, 5], "sigma": [1, 1], "K": -2}]})",
-                "densities[0].K: must be >= 0 and <= 1e+06"},
+                "densities[0].K: must be >= 0 and <= 1000000"},
         BadCase{"bad pigment", "{" CANVAS "," ROBOT R"(, "densities": [{"pigment": "R", "mean": [5, 5], "sigma": [1, 1]}]})",
                 "densities[0].pigment"},
         BadCase{"keyframes back in time", "{" CANVAS "," ROBOT R"(, "densities": [{"pigment": "C", "keyframes": [
@@ -201,7 +201,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"dt tiny", "{" CANVAS "," ROBOT "," DENSITY R"(, "dt": 1e-9})", "dt: must be >= 0.0001 and <= 0.1"},
         // K = 1.7e308 overflowed the coverage sums: every robot's pose NaN, a blank PNG, exit 0.
         BadCase{"K huge", "{" CANVAS "," ROBOT R"(, "densities": [{"pigment": "C", "mean": [5, 5], "sigma": [1, 1], "K": 1.7e308}]})",
-                "densities[0].K: must be >= 0 and <= 1e+06"},
+                "densities[0].K: must be >= 0 and <= 1000000"},
         BadCase{"robot pigments", "{" CANVAS R"(, "robots": [{"x": 1, "y": 1, "pigments": "CX"}], )" DENSITY "}",
                 "robots[0].pigments"},
         BadCase{"robot missing y", "{" CANVAS R"(, "robots": [{"x": 1, "pigments": "C"}], )" DENSITY "}",
@@ -213,12 +213,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"pixels", "{" R"("canvas": {"width_m": 10, "height_m": 10, "pixels": 3})" "," ROBOT "," DENSITY "}",
                 "canvas.pixels: must be between 16 and 8192"},
         BadCase{"mode", "{" CANVAS "," ROBOT "," DENSITY R"(, "mode": "oil"})", "mode: expected \"paint\" or \"light\""},
-        // A canvas 10,000 times taller than wide would have been 2^33 pixels (the canvas refused it, unnamed).
         // The width given (perhaps by --width) and the canvas's, not only the field.
         BadCase{"trail too wide", "{" CANVAS "," ROBOT "," DENSITY R"(, "trail_width": 400})",
                 "trail_width: a trail 400 paper units wide (13.3333 m) is wider than the canvas's shorter side (10 m)"},
         // The second of two "L"s won without a word.
         BadCase{"key twice", "{" CANVAS "," ROBOT "," DENSITY R"(, "L": 1, "L": 2})", "L: given twice in one object"},
+        // A canvas 10,000 times taller than wide would have been 2^33 pixels (the canvas refused it, unnamed).
         BadCase{"too tall", R"({"canvas": {"width_m": 10, "height_m": 100000, "pixels": 1024}, )" ROBOT "," DENSITY "}",
                 "canvas: at 1024 pixels across, a 10 x 100000 m canvas would be 10240000 pixels high (1 to 8192)"},
         BadCase{"too thin", R"({"canvas": {"width_m": 100, "height_m": 0.001}, )" ROBOT "," DENSITY "}",

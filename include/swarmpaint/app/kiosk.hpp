@@ -39,8 +39,8 @@ std::filesystem::path defaultKioskDir();
 std::string kioskPaintingName(int number, const std::string& musicPath);
 
 // The largest number a painting in `folder` is named with (its name's
-// leading digits before a '-', ending .png, as kioskPaintingName writes
-// them); 0 when there is none or the folder cannot be read. A kiosk started
+// leading 4 to 6 digits before a '-', ending .png, as kioskPaintingName
+// writes them); 0 when there is none or the folder cannot be read. A kiosk started
 // again goes on from there, so the paintings of an earlier run are kept.
 int lastKioskNumber(const std::filesystem::path& folder);
 
