@@ -174,7 +174,10 @@ Options:
   --no-music          the scenario's own densities, no piece
   --bench-frames N    draw N frames as fast as possible, print frames per second, quit
   --kiosk             gallery kiosk: full screen, the painting only, a playlist played
-                      forever, each painting saved when its piece ends
+                      forever, each painting saved when its piece ends (numbered on from
+                      those in the folder, never over one); unreadable pieces are skipped,
+                      and a playlist of none is tried again after 60 s; skips and saves
+                      are logged on stderr
   --playlist FOLDER   kiosk: the music files of FOLDER, by name (default: the bundled
                       pieces; --music FILE plays just that one)
   --save-to FOLDER    kiosk: where the paintings go (default: $XDG_DATA_HOME/swarmpaint/kiosk,
