@@ -303,13 +303,18 @@ RobotSetup loadSetup(int number) {
 RobotSetup loadSetupArgument(const std::string& numberOrPath) {
     const bool numeric = !numberOrPath.empty() && numberOrPath.size() <= 3 &&
                          std::all_of(numberOrPath.begin(), numberOrPath.end(), [](char c) { return c >= '0' && c <= '9'; });
-    if (numeric) return loadSetup(std::stoi(numberOrPath));
+    const std::string numbered = "the paper's setups are numbered 1 to 13, got " + numberOrPath;
+    if (numeric) {
+        const int number = std::stoi(numberOrPath);
+        if (number < 1 || number > 13) throw InputError("", "--setup", numbered);
+        return loadSetup(number);
+    }
     // Another number (3.5, -2, 1e3) is a setup number gone wrong, not a file name.
     char* end = nullptr;
     std::strtod(numberOrPath.c_str(), &end);
     std::error_code ec;
     if (!numberOrPath.empty() && end == numberOrPath.c_str() + numberOrPath.size() && !std::filesystem::exists(numberOrPath, ec)) {
-        throw InputError("", "setup", "the paper's setups are numbered 1 to 13, got " + numberOrPath);
+        throw InputError("", "--setup", numbered);
     }
     return loadSetupFile(numberOrPath);
 }

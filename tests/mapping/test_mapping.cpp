@@ -261,7 +261,8 @@ TEST(Settings, FileOverridesDefaultsAndRejectsNonsense) {
         EXPECT_EQ(std::string(e.what()), "m.json: sigma: given twice in one object (which one is meant?)");
     }
     EXPECT_EQ(duplicateJsonKey(R"({"a": {"k": 1}, "b": {"k": 2}})"), "");   // one per object is fine
-    EXPECT_EQ(duplicateJsonKey(R"([{"k": 1, "j": {"k": 2}, "k": 3}])"), "k");
+    EXPECT_EQ(duplicateJsonKey(R"([{"k": 1, "j": {"k": 2}, "k": 3}])"), "[0].k");
+    EXPECT_EQ(duplicateJsonKey(R"({"d": [{"K": 1}, {"K": 2, "s": [1, 2], "K": 3}]})"), "d[1].K");
     EXPECT_EQ(duplicateJsonKey("not json"), "");
     try {
         parseMappingSettings(R"({"tempo_max_bpm": 0})", "m.json");

@@ -113,12 +113,12 @@ TEST(Setups, ArgumentIsANumberOrAFile) {
     EXPECT_THROW(loadSetupArgument("14"), InputError);
     EXPECT_THROW(loadSetupArgument("0"), InputError);
     // A number that is no setup number says so (it read "3.5: no such file").
-    for (const char* wrong : {"3.5", "-2", "1e3"}) {
+    for (const char* wrong : {"3.5", "-2", "1e3", "14"}) {
         try {
             loadSetupArgument(wrong);
             ADD_FAILURE() << wrong;
         } catch (const InputError& e) {
-            EXPECT_EQ(std::string(e.what()), std::string("setup: the paper's setups are numbered 1 to 13, got ") + wrong);
+            EXPECT_EQ(std::string(e.what()), std::string("--setup: the paper's setups are numbered 1 to 13, got ") + wrong);
         }
     }
     // A scenario's missing setup file is named with the scenario and its field.
@@ -218,6 +218,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "trail_width: a trail 400 paper units wide (13.3333 m) is wider than the canvas's shorter side (10 m)"},
         // The second of two "L"s won without a word.
         BadCase{"key twice", "{" CANVAS "," ROBOT "," DENSITY R"(, "L": 1, "L": 2})", "L: given twice in one object"},
+        BadCase{"nested key twice", "{" CANVAS "," ROBOT R"(, "densities": [{"pigment": "C", "mean": [5, 5], "sigma": [1, 1], "K": 1, "K": 2}]})",
+                "densities[0].K: given twice in one object"},
         // A canvas 10,000 times taller than wide would have been 2^33 pixels (the canvas refused it, unnamed).
         BadCase{"too tall", R"({"canvas": {"width_m": 10, "height_m": 100000, "pixels": 1024}, )" ROBOT "," DENSITY "}",
                 "canvas: at 1024 pixels across, a 10 x 100000 m canvas would be 10240000 pixels high (1 to 8192)"},

@@ -7,8 +7,9 @@
 
 namespace swarmpaint {
 
-// The first key given twice in one object of the JSON `text`; "" when there
-// is none or the text is not JSON (the caller's own parse reports that).
+// The first key given twice in one object of the JSON `text`, with its path
+// ("densities[0].K"); "" when there is none or the text is not JSON (the
+// caller's own parse reports that).
 std::string duplicateJsonKey(const std::string& text);
 
 // Throws InputError(file, key, ...) for the first key given twice in `text`.

@@ -101,7 +101,8 @@ Scenario parseScenario(const std::string& jsonText, const std::string& displayNa
 // The paper's setups by number (1..13), from assets/setups, or a setup file.
 RobotSetup loadSetup(int number);
 RobotSetup loadSetupFile(const std::string& path);
-// "9" or a path.
+// The --setup option's value: "9" or a path (a number outside 1..13 is
+// refused as --setup's, not looked for as a file).
 RobotSetup loadSetupArgument(const std::string& numberOrPath);
 
 // Replaces the scenario's robots with the setup's, placed by `scenario.layout`
