@@ -141,6 +141,13 @@ TEST(GuiSession, PresetsAndSwarmEditsRestart) {
 
 InjectedInput at(app::ScreenPoint p, bool down) { return {.mouse = p, .leftDown = down}; }
 
+// A click at p: the pointer there, pressed, released (a frame each).
+void click(HeadlessUi& ui, app::ScreenPoint p) {
+    ui.frame(0.0, at(p, false));
+    ui.frame(0.0, at(p, true));
+    ui.frame(0.0, at(p, false));
+}
+
 // The canvas widget's point for a position in metres.
 app::ScreenPoint canvasPoint(const HeadlessUi& ui, const Vec2& metres, const Rect& area) {
     const auto& r = ui.widgets().at("canvas");
@@ -253,16 +260,11 @@ TEST(GuiInteraction, SavePngNeverWritesOverAnEarlierPainting) {
     ui.state().painting.savePath = (dir / "painting.png").string();
     ui.frame(0.0);
     const app::ScreenPoint save = ui.widgets().at("save").centre();
-    auto click = [&] {
-        ui.frame(0.0, at(save, false));
-        ui.frame(0.0, at(save, true));
-        ui.frame(0.0, at(save, false));
-    };
-    click();
+    click(ui, save);
     ASSERT_TRUE(std::filesystem::exists(dir / "painting.png")) << ui.state().message;
     const std::string first = swarmpaint::testing::readFile(dir / "painting.png");
     ui.frame(0.5);   // the robots paint on
-    click();
+    click(ui, save);
     EXPECT_TRUE(std::filesystem::exists(dir / "painting-2.png")) << ui.state().message;
     EXPECT_EQ(swarmpaint::testing::readFile(dir / "painting.png"), first);
     EXPECT_NE(ui.state().message.find("painting-2.png"), std::string::npos) << ui.state().message;
@@ -475,18 +477,13 @@ TEST(GuiMusic, ThePieceEndsAndPlayPlaysItAgain) {
     const double duration = ui.state().music.durationSeconds;
     ASSERT_GT(duration, 1.0);
     const app::ScreenPoint play = ui.widgets().at("play music").centre();
-    auto click = [&] {
-        ui.frame(0.0, at(play, false));
-        ui.frame(0.0, at(play, true));
-        ui.frame(0.0, at(play, false));
-    };
-    click();
+    click(ui, play);
     ASSERT_TRUE(ui.state().music.playing);
     ui.seekMusic(duration);   // to the end
     ui.frame(0.0);
     EXPECT_FALSE(ui.state().music.playing);
     EXPECT_EQ(ui.state().message.rfind("finished ", 0), 0u) << ui.state().message;
-    click();
+    click(ui, play);
     EXPECT_TRUE(ui.state().music.playing);
     EXPECT_LT(ui.state().music.positionSeconds, 1.0);
 }
