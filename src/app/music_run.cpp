@@ -19,10 +19,10 @@ namespace swarmpaint::app {
 
 bool looksLikeMidi(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    char magic[4] = {};
-    in.read(magic, 4);
+    char magic[8] = {};
+    in.read(magic, 8);
     const std::string head(magic, static_cast<std::size_t>(in.gcount()));
-    if (head == "MThd") return true;
+    if (head.starts_with("MThd")) return true;
     // Audio misnamed as MIDI is still audio.
     for (const char* audio : {"RIFF", "RIFX", "RF64", "FORM", "fLaC", "OggS", "ID3"}) {
         if (head.starts_with(audio)) return false;
@@ -32,11 +32,7 @@ bool looksLikeMidi(const std::string& path) {
     if (head.size() >= 2 && static_cast<unsigned char>(head[0]) == 0xFF && (static_cast<unsigned char>(head[1]) & 0xE0) == 0xE0) {
         return false;
     }
-    char box[8] = {};
-    in.clear();
-    in.seekg(0);
-    in.read(box, 8);
-    if (in.gcount() == 8 && std::string(box + 4, 4) == "ftyp") return false;
+    if (head.size() == 8 && head.substr(4) == "ftyp") return false;
     // Otherwise a file named as MIDI is read as MIDI, so that a damaged or
     // empty one is reported as the MIDI file it was meant to be, not as
     // undecodable audio.
@@ -48,10 +44,6 @@ bool looksLikeMidi(const std::string& path) {
 bool isScenarioFile(const std::string& path) { return path.ends_with(".json"); }
 
 music::MidiFile readMidiWithNotes(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) == 0 && !ec) {
-        throw InputError(path, "", "MIDI file is empty");
-    }
     music::MidiFile midi = music::readMidiFile(path);
     if (midi.notes.empty()) throw InputError(path, "", "the MIDI file has no notes");
     return midi;

@@ -9,9 +9,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <cstdio>
 #include <functional>
+#include <numbers>
 
 namespace swarmpaint::music {
 namespace {
@@ -171,21 +171,21 @@ Analysis analyseFrames(const MusicFeatures& f, const AnalysisOptions& options) {
     const auto frames = std::span<const ChromaFrame>(f.frames);
     Analysis a;
     a.duration = f.duration;
-    ChordModelConfig cc = o.chords;
-    cc.frameSeconds = kHop / kAnalysisRate;
-    const ChordModel model(cc);
-    a.globalKey = estimateGlobalKey(frames, o.keys);
-    a.localKeys = estimateLocalKeys(frames, o.keys);
-    // The key finder works in whole blocks; the last one ends with the music.
-    while (!a.localKeys.empty() && a.localKeys.back().start >= a.duration) a.localKeys.pop_back();
-    if (!a.localKeys.empty()) a.localKeys.back().end = std::min(a.localKeys.back().end, a.duration);
-    auto chords = decode(model, f, a.localKeys, o);
-    holdChordsThroughRests(chords, o.restHoldSeconds);
+    std::vector<ChordSegment> chords;
     if (o.harmonyPitchClasses > 0 && (a.duration < o.harmonyMinSeconds || !hasHarmony(frames, o))) {
-        // No harmony to read: one N over the piece, and no key.
-        a.globalKey = Key{};
-        a.localKeys.clear();
+        // No harmony to read: one N over the piece, and no key (none decoded).
         chords.assign(1, ChordSegment{0.0, a.duration, Chord{}, 0.0});
+    } else {
+        ChordModelConfig cc = o.chords;
+        cc.frameSeconds = kHop / kAnalysisRate;
+        const ChordModel model(cc);
+        a.globalKey = estimateGlobalKey(frames, o.keys);
+        a.localKeys = estimateLocalKeys(frames, o.keys);
+        // The key finder works in whole blocks; the last one ends with the music.
+        while (!a.localKeys.empty() && a.localKeys.back().start >= a.duration) a.localKeys.pop_back();
+        if (!a.localKeys.empty()) a.localKeys.back().end = std::min(a.localKeys.back().end, a.duration);
+        chords = decode(model, f, a.localKeys, o);
+        holdChordsThroughRests(chords, o.restHoldSeconds);
     }
     attachKeysAndFunctions(a, chords, o.cadentialSixFour, o.augmentedSixth, o.online ? o.lagSeconds : -1.0);
     return a;

@@ -567,8 +567,8 @@ bool AudioFileReader::Impl::resync() {
         if (!fresh.seek(static_cast<uint_t>(to))) continue;
         source = std::move(fresh);
         // A stretch that begins where the last one ended is the same one.
+        if (damagedParts == 0) firstDamage = static_cast<double>(sourceFrames) / info.fileRate;
         if (damagedParts == 0 || sourceFrames != lastDamageEnd) ++damagedParts;
-        if (damagedParts == 1 && damagedFrames == 0) firstDamage = static_cast<double>(sourceFrames) / info.fileRate;
         pendingSilence = to - sourceFrames;
         damagedFrames += pendingSilence;
         lastDamageEnd = to;
@@ -579,42 +579,36 @@ bool AudioFileReader::Impl::resync() {
 
 void AudioFileReader::Impl::pullBlock() {
     uint_t got = 0;
-    if (pendingSilence > 0) {
+    const bool silence = pendingSilence > 0;   // a damaged stretch skipped (resync)
+    if (silence) {
         got = static_cast<uint_t>(std::min<std::size_t>(pendingSilence, kSourceHop));
         pendingSilence -= got;
         std::fill_n(mono.begin(), got, 0.0f);
-        monoPos = 0;
-        monoCount = got;
-        sourceFrames += got;
-        if (resampler) {
-            resampler->push(std::span<const float>(mono.data(), got));
-            monoCount = 0;
+    } else {
+        {
+            // A damaged packet makes aubio print a line per packet: counted for
+            // the note instead (a bad ADPCM WAV gave 403 lines).
+            const CaptureAubioErrors capture;
+            source.read(block.get(), &got);
+            if (!capture.text().empty()) ++decodeErrors;
         }
-        return;
-    }
-    {
-        // A damaged packet makes aubio print a line per packet: counted for
-        // the note instead (a bad ADPCM WAV gave 403 lines).
-        const CaptureAubioErrors capture;
-        source.read(block.get(), &got);
-        if (!capture.text().empty()) ++decodeErrors;
-    }
-    got = std::min(got, kSourceHop);
-    const auto channels = static_cast<std::size_t>(info.channels);
-    const float scale = 1.0f / static_cast<float>(channels);
-    for (uint_t i = 0; i < got; ++i) {
-        float sum = 0.0f;
-        for (std::size_t c = 0; c < channels; ++c) {
-            const float v = block->data[c][i];
-            // A float file can hold NaN or infinity, which would poison every
-            // spectrum it touches: such a sample is silence (counted, reported).
-            if (std::isfinite(v)) {
-                sum += v;
-            } else {
-                ++nonFinite;
+        got = std::min(got, kSourceHop);
+        const auto channels = static_cast<std::size_t>(info.channels);
+        const float scale = 1.0f / static_cast<float>(channels);
+        for (uint_t i = 0; i < got; ++i) {
+            float sum = 0.0f;
+            for (std::size_t c = 0; c < channels; ++c) {
+                const float v = block->data[c][i];
+                // A float file can hold NaN or infinity, which would poison every
+                // spectrum it touches: such a sample is silence (counted, reported).
+                if (std::isfinite(v)) {
+                    sum += v;
+                } else {
+                    ++nonFinite;
+                }
             }
+            mono[i] = channels == 1 ? sum : sum * scale;
         }
-        mono[i] = channels == 1 ? sum : sum * scale;
     }
     monoPos = 0;
     monoCount = got;
@@ -622,7 +616,7 @@ void AudioFileReader::Impl::pullBlock() {
     // Short of the length announced (by over a second): damage, unless no
     // later part of the file can be read either.
     const auto second = static_cast<std::size_t>(info.fileRate);
-    if (got < kSourceHop && !(sourceFrames + second < source.durationFrames() && resync())) sourceDone = true;
+    if (!silence && got < kSourceHop && !(sourceFrames + second < source.durationFrames() && resync())) sourceDone = true;
     if (resampler) {
         resampler->push(std::span<const float>(mono.data(), got));
         monoCount = 0;

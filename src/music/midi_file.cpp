@@ -317,7 +317,7 @@ void Parser::parseTrack(std::size_t begin, std::size_t end) {
 
 MidiFile Parser::parse() {
     const std::size_t size = m_bytes.size();
-    if (size == 0) failHeader("the file is empty (0 bytes), not a MIDI file");
+    if (size == 0) failHeader("the MIDI file is empty (0 bytes)");
     if (size < 4 || std::memcmp(m_bytes.data(), "MThd", 4) != 0) {
         failHeader("not a Standard MIDI File: it does not start with \"MThd\"");
     }

@@ -97,13 +97,19 @@ TEST(CliAnalyzeInput, WhiteNoiseIsMostlyNoChord) {
     EXPECT_GE(shareOf(dir / "out.lab", "N").first, 0.8) << slurp(dir / "out.lab");
 }
 
+// Writes cMajor at `rate` to dir/name and analyses it: it must exit 0 and
+// read C:maj 70 % of the time (the edges and onsets may differ).
+void expectReadAsCMajor(const fs::path& dir, const std::string& name, double rate) {
+    swarmpaint::music::writeWav((dir / name).string(), cMajor(rate, 6.0), rate);
+    const Result r = analyze(name, dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_GE(shareOf(dir / "out.lab", "C:maj").first, 0.7) << slurp(dir / "out.lab");
+}
+
 TEST(CliAnalyzeInput, EightKilohertzMonoIsResampledAndRead) {
     const auto dir = freshDir();
-    swarmpaint::music::writeWav((dir / "low.wav").string(), cMajor(8000.0, 6.0), 8000.0);
-    const Result r = analyze("low.wav", dir);
-    ASSERT_EQ(r.code, 0) << r.err;
-    // Tolerance: 70 % of the time C:maj (the edges and onsets may differ).
-    EXPECT_GE(shareOf(dir / "out.lab", "C:maj").first, 0.7) << slurp(dir / "out.lab");
+    expectReadAsCMajor(dir, "low.wav", 8000.0);
+    if (HasFatalFailure()) return;
     EXPECT_EQ(nlohmann::json::parse(slurp(dir / "out.json"))["key"], "C major");
 }
 
@@ -328,14 +334,7 @@ INSTANTIATE_TEST_SUITE_P(Files, CliAnalyzeBadFile,
                          });
 
 // A WAV misnamed .mid is still audio, read as audio.
-TEST(CliAnalyzeInput, AWavNamedMidIsReadAsAudio) {
-    const auto dir = freshDir();
-    swarmpaint::music::writeWav((dir / "chord.mid").string(), cMajor(44100.0, 6.0), 44100.0);
-    const Result r = analyze("chord.mid", dir);
-    ASSERT_EQ(r.code, 0) << r.err;
-    // Tolerance as for the other readable inputs: 70 % of the time C:maj.
-    EXPECT_GE(shareOf(dir / "out.lab", "C:maj").first, 0.7) << slurp(dir / "out.lab");
-}
+TEST(CliAnalyzeInput, AWavNamedMidIsReadAsAudio) { expectReadAsCMajor(freshDir(), "chord.mid", 44100.0); }
 
 // A WAV cut in the middle of its samples still holds audio: read what is there.
 TEST(CliAnalyzeInput, WavCutInItsSamplesIsReadUpToTheCut) {
