@@ -112,31 +112,38 @@ OnsetBeats trackBeatsFromOnsets(std::span<const std::pair<double, double>> onset
     if (!(period > 0.0)) return out;
     out.periodSeconds = period / c.envelopeRate;
 
-    // Dynamic programming: score[i] = env[i] + max over predecessors j in
-    // [i - 2P, i - P/2] of score[j] - tightness * log((i - j) / P)^2.
+    // Dynamic programming: score[i] = max over predecessors j = i - d, d in
+    // [minInterval P, maxInterval P], of score[j] + env[i] d / P
+    // - tightness * log(d / P)^2: the onset strength at a beat weighed by
+    // the time the beat covers.
     std::vector<double> score(length);
     std::vector<long> back(length, -1);
-    const auto lo = static_cast<long>(std::max(1.0, std::round(0.5 * period)));
-    const auto hi = static_cast<long>(std::round(2.0 * period));
+    const auto lo = static_cast<long>(std::max(1.0, std::round(c.minInterval * period)));
+    const auto hi = std::max(lo, static_cast<long>(std::round(c.maxInterval * period)));
     std::vector<double> penalty(static_cast<std::size_t>(hi + 1), 0.0);
+    std::vector<double> share(static_cast<std::size_t>(hi + 1), 0.0);   // d / P
     for (long d = lo; d <= hi; ++d) {
-        const double l = std::log(static_cast<double>(d) / period);
+        const double r = static_cast<double>(d) / period;
+        const double l = std::log(r);
         penalty[static_cast<std::size_t>(d)] = c.tightness * l * l;
+        share[static_cast<std::size_t>(d)] = r;
     }
     for (std::size_t i = 0; i < length; ++i) {
         // Every beat after the first has a predecessor, even through a rest
         // (beats go on at the period), so the path spans the whole piece.
-        double best = static_cast<long>(i) >= lo ? -1e300 : 0.0;
+        // The first beat covers one period.
+        double best = static_cast<long>(i) >= lo ? -1e300 : env[i];
         long arg = -1;
         for (long d = lo; d <= hi && static_cast<long>(i) - d >= 0; ++d) {
             const auto j = static_cast<std::size_t>(static_cast<long>(i) - d);
-            const double s = score[j] - penalty[static_cast<std::size_t>(d)];
+            const auto k = static_cast<std::size_t>(d);
+            const double s = score[j] + env[i] * share[k] - penalty[k];
             if (s > best) {
                 best = s;
                 arg = static_cast<long>(j);
             }
         }
-        score[i] = env[i] + best;
+        score[i] = best;
         back[i] = arg;
     }
     // The last beat: the best score within the final period.

@@ -1,6 +1,6 @@
 // Beats from note onsets (the MIDI path's tracker) on onset lists the tests
 // make: steady note patterns at 40-200 BPM, the same with a performer's
-// timing jitter and a slow tempo drift, and the tempo-map check that tells a
+// timing jitter and a slow tempo drift, a rubato phrase, and the tempo-map check that tells a
 // quantised score from a recorded performance.
 #include "swarmpaint/music/analyzer.hpp"
 #include "swarmpaint/music/beat_tracker.hpp"
@@ -65,6 +65,40 @@ INSTANTIATE_TEST_SUITE_P(Bpm, OnsetTempi, ::testing::Values(40.0, 60.0, 90.0, 12
                          [](const ::testing::TestParamInfo<double>& p) {
                              return std::to_string(static_cast<int>(p.param)) + "bpm";
                          });
+
+// A rubato performance of running sixteenths: each 16-beat phrase moves at
+// its own tempo, beat by beat (`phrase`, BPM), pressing on through the
+// middle and broadening towards the end.
+std::vector<std::pair<double, double>> rubato(const std::vector<double>& phrase, int phrases, std::vector<double>& beatBpm) {
+    std::vector<std::pair<double, double>> out;
+    double t = 0.5;
+    for (int p = 0; p < phrases; ++p) {
+        for (std::size_t k = 0; k < phrase.size(); ++k) {
+            const double period = 60.0 / phrase[k];
+            for (int s = 0; s < 4; ++s) out.emplace_back(t + 0.25 * s * period, s == 0 ? (k % 4 == 0 ? 1.0 : 0.8) : 0.5);
+            beatBpm.push_back(phrase[k]);
+            t += period;
+        }
+    }
+    return out;
+}
+
+TEST(OnsetBeats, ARubatoPerformanceGivesItsMedianTempoNotItsFastStretches) {
+    // Per beat: 126-132 BPM through the middle of the phrase, broadening to
+    // 90 at its end; the median of the beats' tempi is the reference (as
+    // for the evaluation corpus's performances). Counted per beat, extra
+    // beats slipped into the broadening earned their sixteenths, so the
+    // tracker kept the fast stretches' period: 127 BPM, 6 % fast.
+    const std::vector<double> phrase{112, 120, 126, 130, 132, 132, 130, 126, 120, 114, 108, 104, 100, 96, 92, 90};
+    std::vector<double> beatBpm;
+    const auto onsets = rubato(phrase, 10, beatBpm);
+    std::nth_element(beatBpm.begin(), beatBpm.begin() + static_cast<long>(beatBpm.size() / 2), beatBpm.end());
+    const double median = beatBpm[beatBpm.size() / 2];
+    const auto b = trackBeatsFromOnsets(onsets, onsets.back().first + 0.5);
+    ASSERT_GT(b.beats.size(), 100u);
+    // Tolerance: the corpus's 4 %, at the beat or a related level.
+    EXPECT_TRUE(relatedLevel(tempoOf(b), median)) << tempoOf(b) << " BPM against " << median;
+}
 
 TEST(OnsetBeats, BeatsFallOnTheOnsets) {
     const auto onsets = pattern(100.0, 30.0, 0.0, 0.0, 3);

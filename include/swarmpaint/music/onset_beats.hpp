@@ -15,6 +15,14 @@
 //   3. Beats: the path through the envelope maximising onset strength minus
 //      tightness * log(interval / period)^2 at each step (dynamic programming
 //      over the envelope samples), so the beats follow the tempo as it drifts.
+//      Unlike Ellis, each beat's onset strength is weighed by the time it
+//      covers (interval / period): a path earns as much for a slow stretch
+//      in its few long beats as for a fast one in many short beats. Counted
+//      per beat, as in Ellis, an extra beat slipped into a ritardando earns
+//      its onsets for nothing (dense piano textures have an onset wherever
+//      it lands), so the beats kept the period of the fast stretches and a
+//      rubato performance came out 4-16 % fast; with nothing to gain from
+//      extra beats the tracker can follow the tempo more loosely.
 
 #include <span>
 #include <utility>
@@ -30,7 +38,12 @@ struct OnsetBeatConfig {
     double priorBpm = 100.0;        // centre of the log-normal tempo prior, BPM
     double priorOctaves = 2.0;      // its standard deviation, octaves (wide: the level check below does most of the work)
     double windowSeconds = 8.0;     // s: autocorrelation window (hop: half of it)
-    double tightness = 100.0;       // weight of a beat interval's deviation from the period (per log^2)
+    double tightness = 20.0;        // weight of a beat interval's deviation from the period (per log^2)
+    // A beat interval lies within [minInterval, maxInterval] times the
+    // period. Loose as the tracker is, wider limits let it count a bar of
+    // 3/4 in two and three beats by turns.
+    double minInterval = 0.7;
+    double maxInterval = 1.4;
     // Weight of the autocorrelation at half and twice a candidate period in
     // its strength (0 = the period's own autocorrelation only).
     double levelWeight = 0.5;
