@@ -103,15 +103,10 @@ music::Analysis analyseStreaming(const AnalyzeOptions& o, const music::AnalysisO
     a.duration = analyzer.state().time;
     if (a.duration <= 0.0) throw InputError(o.path, "", "holds no audio samples");
     a.globalKey = analyzer.state().key;
-    // The stream's tempo: the median of the tempi its updates heard (the
-    // last window alone may be a closing ritardando).
+    // The stream's tempo: the median over beats of the tempi its updates
+    // heard (the last window alone may be a closing ritardando).
     a.tempoCurve = analyzer.tempoHistory();
-    if (!a.tempoCurve.empty()) {
-        std::vector<double> tempi;
-        for (const auto& point : a.tempoCurve) tempi.push_back(point.second);
-        std::nth_element(tempi.begin(), tempi.begin() + static_cast<std::ptrdiff_t>(tempi.size() / 2), tempi.end());
-        a.tempoBpm = tempi[tempi.size() / 2];
-    }
+    a.tempoBpm = analyzer.overallTempo();
     a.beats = analyzer.decidedBeats();
     // The local keys: the decided segments' keys, run by run.
     for (const auto& s : a.segments) {

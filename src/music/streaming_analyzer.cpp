@@ -19,6 +19,25 @@ constexpr double kLevelFallDbPerMinute = 6.0;
 
 }  // namespace
 
+double medianTempoOverBeats(const std::vector<std::pair<double, double>>& history) {
+    std::vector<double> tempi;
+    double total = 0.0;
+    for (const auto& point : history) {
+        if (point.second > 0.0 && std::isfinite(point.second)) {
+            tempi.push_back(point.second);
+            total += point.second;
+        }
+    }
+    if (tempi.empty()) return 0.0;
+    std::sort(tempi.begin(), tempi.end());
+    double below = 0.0;
+    for (double bpm : tempi) {
+        below += bpm;
+        if (below >= 0.5 * total) return bpm;
+    }
+    return tempi.back();
+}
+
 StreamingAnalyzer::StreamingAnalyzer(StreamingConfig config) : m_config(std::move(config)) {
     const auto& c = m_config;
     if (!(c.windowSeconds > 0.0) || !(c.updateSeconds > 0.0) || c.updateSeconds > c.windowSeconds || !(c.lagSeconds >= 0.0)) {

@@ -165,6 +165,20 @@ TEST(StreamingAnalyzer, AUnisonAfterChordsKeepsTheHarmony) {
     for (const auto& s : b.decided()) EXPECT_TRUE(s.chord.isNoChord()) << toHarte(s.chord) << " at " << s.start;
 }
 
+TEST(StreamingAnalyzer, TheStreamsTempoIsTheMedianOverBeatsNotSeconds) {
+    // Ten updates (seconds) at 60 BPM hold 10 beats, eight at 120 hold 16:
+    // most beats are at 120, though most seconds are at 60.
+    std::vector<std::pair<double, double>> history;
+    for (int k = 0; k < 10; ++k) history.emplace_back(k + 1.0, 60.0);
+    for (int k = 0; k < 8; ++k) history.emplace_back(k + 11.0, 120.0);
+    EXPECT_DOUBLE_EQ(medianTempoOverBeats(history), 120.0);
+    // One beat more at 60 than at 120: 60.
+    history.assign({{1.0, 60.0}, {2.0, 60.0}, {3.0, 60.0}, {4.0, 120.0}});
+    EXPECT_DOUBLE_EQ(medianTempoOverBeats(history), 60.0);
+    EXPECT_DOUBLE_EQ(medianTempoOverBeats({}), 0.0);
+    EXPECT_DOUBLE_EQ(medianTempoOverBeats({{1.0, 96.0}}), 96.0);
+}
+
 TEST(StreamingAnalyzer, SilenceIsNoChordAndBadConfigsAreRefused) {
     StreamingAnalyzer a;
     const std::vector<float> silence(static_cast<std::size_t>(3 * kAnalysisRate), 0.0f);

@@ -40,6 +40,13 @@ struct LiveMusicState {
     int updates = 0;                           // window analyses so far
 };
 
+// The median over beats of a tempo history ((s, BPM) points, one per
+// update, each standing for the same stretch of time): a point weighs its
+// BPM, the beats that stretch holds, as the median of a performer's
+// beat-to-beat tempo counts a slow stretch by its beats, not its seconds.
+// 0 for an empty history.
+double medianTempoOverBeats(const std::vector<std::pair<double, double>>& history);
+
 class StreamingAnalyzer : public AudioSink {
 public:
     // Throws InputError for a config out of range (window <= 0, update <= 0
@@ -63,6 +70,8 @@ public:
     const std::vector<double>& decidedBeats() const { return m_beats; }
     // (s of audio heard, BPM) after each update whose window had a beat.
     const std::vector<std::pair<double, double>>& tempoHistory() const { return m_tempoHistory; }
+    // The stream's tempo so far (0: no beat heard): see medianTempoOverBeats.
+    double overallTempo() const { return medianTempoOverBeats(m_tempoHistory); }
 
 private:
     void update(bool final);
