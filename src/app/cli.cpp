@@ -81,8 +81,8 @@ Options:
   --stream         audio through the streaming analyser, block by block, as
                    live input arrives (16 s windows, decided 0.5 s behind):
                    beats and local keys as they were decided, tempo_curve
-                   the tempo each update heard, tempo_bpm their median, key
-                   the last window's
+                   the tempo each update heard, tempo_bpm their median
+                   over beats, key the last window's
   --lag SECONDS    the online or streaming decoder's delay (default 0.5)
   --quiet          no progress bar
   --               what follows is the FILE, even if it starts with '-'
