@@ -762,19 +762,9 @@ Analysis analyseMidi(const MidiFile& midi, const AnalysisOptions& options) {
             spans.emplace_back(changes[i].second, end - changes[i].first);
             a.tempoCurve.emplace_back(changes[i].first, changes[i].second / beatQuarters(midi));
         }
-        std::sort(spans.begin(), spans.end());
-        double total = 0.0;
-        for (const auto& s : spans) total += s.second;
-        double acc = 0.0;
-        double qpm = spans.front().first;
-        for (const auto& s : spans) {
-            acc += s.second;
-            if (acc >= 0.5 * total && s.second > 0.0) {
-                qpm = s.first;
-                break;
-            }
-        }
-        a.tempoBpm = qpm / beatQuarters(midi);
+        const double qpm = weightedMedian(spans);
+        // A map whose changes all last no time: the lowest tempo it names.
+        a.tempoBpm = (qpm > 0.0 ? qpm : std::min_element(spans.begin(), spans.end())->first) / beatQuarters(midi);
     }
     // The map's quarters, as beats of the metre (dotted quarters in 6/8,
     // from the first bar line).

@@ -226,4 +226,18 @@ TempoEstimate estimateTempoFromBeats(const std::vector<double>& beats, double du
     return estimate;
 }
 
+double weightedMedian(std::vector<std::pair<double, double>> valueWeights) {
+    std::erase_if(valueWeights, [](const auto& p) { return !(p.second > 0.0) || !std::isfinite(p.second); });
+    if (valueWeights.empty()) return 0.0;
+    std::sort(valueWeights.begin(), valueWeights.end());
+    double total = 0.0;
+    for (const auto& p : valueWeights) total += p.second;
+    double below = 0.0;
+    for (const auto& [value, weight] : valueWeights) {
+        below += weight;
+        if (below >= 0.5 * total) return value;
+    }
+    return valueWeights.back().first;
+}
+
 }  // namespace swarmpaint::music

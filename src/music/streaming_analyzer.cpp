@@ -2,6 +2,7 @@
 
 #include "swarmpaint/core/error.hpp"
 #include "swarmpaint/music/audio.hpp"
+#include "swarmpaint/music/beat_tracker.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,22 +21,9 @@ constexpr double kLevelFallDbPerMinute = 6.0;
 }  // namespace
 
 double medianTempoOverBeats(const std::vector<std::pair<double, double>>& history) {
-    std::vector<double> tempi;
-    double total = 0.0;
-    for (const auto& point : history) {
-        if (point.second > 0.0 && std::isfinite(point.second)) {
-            tempi.push_back(point.second);
-            total += point.second;
-        }
-    }
-    if (tempi.empty()) return 0.0;
-    std::sort(tempi.begin(), tempi.end());
-    double below = 0.0;
-    for (double bpm : tempi) {
-        below += bpm;
-        if (below >= 0.5 * total) return bpm;
-    }
-    return tempi.back();
+    std::vector<std::pair<double, double>> weighted;   // (BPM, beats: BPM)
+    for (const auto& point : history) weighted.emplace_back(point.second, point.second);
+    return weightedMedian(std::move(weighted));
 }
 
 StreamingAnalyzer::StreamingAnalyzer(StreamingConfig config) : m_config(std::move(config)) {

@@ -1,7 +1,7 @@
 // Beats from note onsets (the MIDI path's tracker) on onset lists the tests
 // make: steady note patterns at 40-200 BPM, the same with a performer's
-// timing jitter and a slow tempo drift, a rubato phrase, and the tempo-map check that tells a
-// quantised score from a recorded performance.
+// timing jitter and a slow tempo drift, a rubato phrase, and the tempo-map
+// check that tells a quantised score from a recorded performance.
 #include "swarmpaint/music/analyzer.hpp"
 #include "swarmpaint/music/beat_tracker.hpp"
 #include "swarmpaint/music/midi_file.hpp"

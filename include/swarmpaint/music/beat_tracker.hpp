@@ -72,4 +72,10 @@ struct TempoEstimate {
 TempoEstimate estimateTempoFromBeats(const std::vector<double>& beats, double duration,
                                      double window = 8.0, double hop = 1.0);
 
+// The weighted median of (value, weight) pairs: the smallest value at which
+// its weight and the weights of the values below it reach half the total.
+// A pair whose weight is not a positive number counts for nothing; 0 when
+// none is left. (A tempo map's median over time, a stream's over beats.)
+double weightedMedian(std::vector<std::pair<double, double>> valueWeights);
+
 }  // namespace swarmpaint::music
