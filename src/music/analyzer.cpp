@@ -384,6 +384,11 @@ double quartersAt(const MidiFile& midi, double t) {
     return q + (t - at) * 1e6 / usPerQuarter;
 }
 
+// A file timed in quarter notes has a beat grid, its tempo map's, which is
+// Standard MIDI's 120 BPM where it sets no tempo at all; one timed by SMPTE
+// frames has none unless it sets tempi (a clock, not a metre).
+bool hasBeatGrid(const MidiFile& midi) { return !midi.tempos.empty() || !(midi.ticksPerSecond > 0.0); }
+
 }  // namespace
 
 // The onset strength recurring after dotted quarters (and dotted halves) at
@@ -391,13 +396,6 @@ double quartersAt(const MidiFile& midi, double t) {
 // metre (6/8, 9/8, 12/8). Measured on the dev score MIDIs: compound and 3/8
 // 1.13-3.4, the simple metres 0.46-0.87.
 constexpr double kCompoundRatio = 1.0;
-
-// A file timed in quarter notes has a beat grid, its tempo map's, which is
-// Standard MIDI's 120 BPM where it sets no tempo at all; one timed by SMPTE
-// frames has none unless it sets tempi (a clock, not a metre).
-namespace {
-bool hasBeatGrid(const MidiFile& midi) { return !midi.tempos.empty() || !(midi.ticksPerSecond > 0.0); }
-}  // namespace
 
 bool tempoMapFitsOnsets(const MidiFile& midi) {
     if (midi.notes.size() < 16) return true;
